@@ -37,9 +37,12 @@ FluidConfig make_case(bool dam_break, long n_target) {
   return c;
 }
 
-void run(benchmark::State& state, bool dam_break) {
+void run(benchmark::State& state, bool dam_break, double h_over_dx = 0.0, bool hex = false) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
-  FluidSolver s(make_case(dam_break, state.range(0)));
+  FluidConfig cfg = make_case(dam_break, state.range(0));
+  if (h_over_dx > 0.0) cfg.h_over_dx = h_over_dx;
+  if (hex) cfg.lattice = Lattice::hexagonal;
+  FluidSolver s(cfg);
   for (int k = 0; k < 5; ++k) s.step(s.dt_bound());  // warm up (first reorder, caches)
   std::uint64_t pairs = 0;
   for (auto _ : state) {
@@ -63,6 +66,11 @@ void run(benchmark::State& state, bool dam_break) {
 
 void BM_StillTank(benchmark::State& state) { run(state, false); }
 void BM_DamBreak(benchmark::State& state) { run(state, true); }
+// Smaller kernels (docs/fluid-model.md, lattice stability): range(2) = 1000 h/dx,
+// range(3) = 1 for the triangular start lattice.
+void BM_StillTankKernel(benchmark::State& state) {
+  run(state, false, static_cast<double>(state.range(2)) / 1000.0, state.range(3) != 0);
+}
 
 void sizes(benchmark::internal::Benchmark* b) {
   for (long n : {20000L, 80000L, 320000L})
@@ -75,4 +83,12 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_StillTank)->Apply(sizes);
 BENCHMARK(BM_DamBreak)->Apply(sizes);
+BENCHMARK(BM_StillTankKernel)
+    ->Args({80000, 2, 2000, 0})
+    ->Args({80000, 2, 1385, 0})
+    ->Args({80000, 2, 1300, 1})
+    ->ArgNames({"particles", "threads", "h_over_dx_milli", "hexagonal"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
 BENCHMARK_MAIN();

@@ -5,7 +5,7 @@ run:
   output_interval: 0.5    # s between snapshots
 fluid:
   dx: 0.01                # m, particle spacing (D / 40)
-  h_over_dx: 2.0          # smoothing length h = 2 dx (support 4 dx); 1.5 grows spurious currents
+  h_over_dx: 2.0          # h = 2 dx (support 4 dx); other values: docs/fluid-model.md, lattice stability
   rho0: 1000.0            # kg/m^3
   gravity: 9.81           # m/s^2, along -y
   # u_max defaults to sqrt(2 g D) without a wavemaker; q_f = 10 u_max (Eq. 3, 15)

@@ -135,6 +135,9 @@ FluidConfig parse_fluid_section(const config::Section& f, const config::Section&
   c.wall_slip = f.choice("wall_slip", {"free_slip", "no_slip"}, "free_slip") == "no_slip"
                     ? WallSlip::no_slip
                     : WallSlip::free_slip;
+  c.lattice = f.choice("lattice", {"square", "hexagonal"}, "square") == "hexagonal"
+                  ? Lattice::hexagonal
+                  : Lattice::square;
   c.reorder_interval = static_cast<int>(f.integer("reorder_interval", c.reorder_interval));
   c.settle_time = f.non_negative("settle_time", 0.0);
 

@@ -13,7 +13,7 @@ void FluidSolver::compute_continuity(double dt) {
   const std::size_t n = fp_.size();
   const std::uint32_t nf = nbr_.n_fluid;
   const double dh_c0 = cfg_.delta * kernel_.h() * eos_.sound_speed();
-  const double wall_vol = cfg_.dx * cfg_.dx;
+  const double wall_vol = particle_area_;  // V_w: the lattice's area per particle
   const double* x = fp_.x.data();
   const double* y = fp_.y.data();
   const double* vx = fp_.vx.data();

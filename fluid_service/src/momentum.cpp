@@ -18,7 +18,7 @@ void FluidSolver::compute_momentum(double dt) {
   const double h2_001 = 0.01 * h * h;
   const double eps = cfg_.xsph_eps;
   const double gy = -cfg_.gravity;
-  const double wall_vol = cfg_.dx * cfg_.dx;
+  const double wall_vol = particle_area_;  // V_w: the lattice's area per particle
   const double* x = fp_.x.data();
   const double* y = fp_.y.data();
   const double* vx = fp_.vx.data();

@@ -10,7 +10,7 @@ target_link_libraries(fluid_validation_tests PRIVATE floe_fluid GTest::gtest_mai
 target_compile_definitions(fluid_validation_tests PRIVATE
   FLOE_SOURCE_DIR="${FLOE_SOURCE_DIR}" FLOE_SHARED_DIR="${FLOE_SHARED_DIR}")
 floe_target_defaults(fluid_validation_tests)
-foreach(name StillTank DamBreak SolitaryWave RegularWave)
+foreach(name StillTank StillTankSmallKernel StillTankHexagonal DamBreak SolitaryWave RegularWave)
   add_test(NAME fluid_validation.${name}
            COMMAND fluid_validation_tests --gtest_filter=FluidValidation.${name})
   set_tests_properties(fluid_validation.${name} PROPERTIES LABELS validation TIMEOUT 600)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "floe/fluid/eos.hpp"
+#include "floe/fluid/lattice_stability.hpp"
 #include "floe/fluid/solver.hpp"
 #include "floe/fluid/wavemaker.hpp"
 
@@ -178,6 +179,59 @@ TEST(FluidConfig, RejectsBadInput) {
   expect_case_error("fluid:\n  dx: 0.02\n  tank: {length: 4, height: 1}\n  water: {depth: 0.4}\n"
                     "  wavemaker: {type: flap}\n",
                     "fluid.wavemaker.type");
+}
+
+// Compressed-lattice instability (lattice_stability.hpp, docs/fluid-model.md): with p0 = rho g D
+// of the still tank (D = 0.4 m, dx = D/20, q_f = 10 sqrt(2 g D)), the square lattice is stable
+// only in narrow windows of h/dx (about 1.375-1.40 and 1.97-2.01 for Wendland C2); the
+// triangular lattice is stable at h/dx = 1.3. The rate scales as sqrt(p0) and as 1/dx.
+TEST(LatticeStability, SquareAndHexagonalWindows) {
+  const double rho = 1000.0, g = 9.81, d = 0.4, dx = d / 20.0, p0 = rho * g * d;
+  const double c = 10.0 * std::sqrt(2.0 * g * d);
+  auto rate = [&](double hdx, LatticeVectors l, double p = -1.0, double ddx = -1.0) {
+    const double s = ddx > 0.0 ? ddx : dx;
+    if (ddx > 0.0) l = {l.a1x * ddx / dx, l.a2x * ddx / dx, l.a2y * ddx / dx};
+    return lattice_growth_rate(sph::WendlandC2(hdx * s), l, p > 0.0 ? p : p0, rho, c);
+  };
+  // "Stable": growth below 1e-3 of the acoustic rate c / h (round-off at k = 0).
+  const double tiny = 1e-3 * c / (2.0 * dx);
+  EXPECT_LT(rate(2.0, square_lattice(dx)), tiny);
+  EXPECT_LT(rate(1.385, square_lattice(dx)), tiny);
+  EXPECT_LT(rate(1.3, hexagonal_lattice(dx)), tiny);
+  // Unstable where the still tank grew currents: growth of order sqrt(p0/rho)/h.
+  const double scale = std::sqrt(p0 / rho) / (1.5 * dx);
+  for (double hdx : {1.3, 1.5, 1.7, 1.8}) EXPECT_GT(rate(hdx, square_lattice(dx)), 0.02 * scale);
+  EXPECT_GT(rate(1.5, hexagonal_lattice(dx)), 0.02 * scale);
+  // Scaling: sqrt(p0) at fixed dx, 1/dx at fixed p0 (the sound term does not stabilise it).
+  const double r1 = rate(1.5, square_lattice(dx));
+  EXPECT_NEAR(rate(1.5, square_lattice(dx), p0 / 4.0) / r1, 0.5, 0.02);
+  EXPECT_NEAR(rate(1.5, square_lattice(dx), -1.0, dx / 2.0) / r1, 2.0, 0.04);
+}
+
+TEST(FluidSolver, HexagonalStartFillsTheBlock) {
+  auto cfg = small_tank();
+  cfg.lattice = Lattice::hexagonal;
+  cfg.h_over_dx = 1.3;
+  FluidSolver s(cfg);
+  // Same water area, about one particle per dx^2 (odd rows hold one particle fewer).
+  const double n_sq = 20.0 * 10.0;
+  EXPECT_NEAR(static_cast<double>(s.particle_count()), n_sq, 0.06 * n_sq);
+  const auto& p = s.particles();
+  double m = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_GT(p.x[i], 0.0);
+    EXPECT_LT(p.x[i], 0.4);
+    EXPECT_GT(p.y[i], 0.0);
+    EXPECT_LT(p.y[i], 0.2);
+    EXPECT_NEAR(s.eos().pressure(p.rho[i]), 1000.0 * 9.81 * (0.2 - p.y[i]), 1e-6 * 1962.0);
+    m += p.mass[i];
+  }
+  // Mass of the hydrostatic block within the odd rows' missing half cells.
+  EXPECT_NEAR(m, 1000.0 * 0.4 * 0.2, 0.03 * 80.0);
+  // Every wall dummy lies outside the tank, on the water's lattice rows.
+  const auto& w = s.walls();
+  for (std::size_t k = 0; k < w.size(); ++k)
+    EXPECT_TRUE(w.x[k] <= 1e-12 || w.x[k] >= 0.4 - 1e-12 || w.y[k] < 0.0);
 }
 
 TEST(FluidSolver, HydrostaticStartAndWalls) {

@@ -40,8 +40,14 @@ Case load(const std::string& name, double dx, double dx_fine) {
 }  // namespace
 
 // Still water: hydrostatic pressure, quiescence, walls hold, exact mass, no energy growth.
-TEST(FluidValidation, StillTank) {
+// h_over_dx > 0 and the lattice override the case file (the small-kernel variants).
+void run_still_tank(double h_over_dx = 0.0, Lattice lattice = Lattice::square,
+                    bool check_pressure = true) {
   auto c = load("still_tank", 0.02, 0.01);
+  if (h_over_dx > 0.0) {
+    c.fluid.h_over_dx = h_over_dx;
+    c.fluid.lattice = lattice;
+  }
   FluidSolver s(c.fluid);
   const double m0 = s.total_mass();
   const double d = c.fluid.depth, g = c.fluid.gravity, rho0 = c.fluid.rho0;
@@ -71,11 +77,14 @@ TEST(FluidValidation, StillTank) {
     worst_v = std::max(worst_v, std::hypot(p.vx[i], p.vy[i]));
   }
   const Energies e_end = s.energies();
-  std::printf("still tank: n=%zu max |p - rho g (D-y)| / rho g (D-y) = %.4f, max |v| / sqrt(gD) "
+  std::printf("still tank (h/dx %.3f, %s lattice): n=%zu max |p - rho g (D-y)| / rho g (D-y) = %.4f, max |v| / sqrt(gD) "
               "= %.3g, wall overshoot = %.3g m, E_end - E_settled = %.3g J\n",
+              c.fluid.h_over_dx, c.fluid.lattice == Lattice::square ? "square" : "hexagonal",
               s.particle_count(), worst_p, worst_v / std::sqrt(g * d), worst_wall,
               e_end.total() - e_settled.total());
-  EXPECT_LT(worst_p, 0.02);
+  if (check_pressure) {
+    EXPECT_LT(worst_p, 0.02);
+  }
   EXPECT_LT(worst_v, 1e-3 * std::sqrt(g * d));
   EXPECT_LE(worst_wall, 0.0) << "a particle crossed a wall";
   EXPECT_EQ(s.total_mass(), m0);  // exact: particles are neither created nor removed
@@ -84,6 +93,15 @@ TEST(FluidValidation, StillTank) {
   const double scale = m0 * g * d * 0.5;
   EXPECT_LE(e_end.total() - e_settled.total(), 1e-6 * scale);
 }
+
+TEST(FluidValidation, StillTank) { run_still_tank(); }
+
+// Small kernels (docs/fluid-model.md, lattice stability): the square lattice is quiescent at
+// h/dx = 1.385 (inside its stable window); at 1.5 it grows currents. The triangular start
+// lattice is stable at h/dx = 1.3 (its pressure is 2-3% high from the lattice moment deficit
+// at D/20, so only quiescence is checked there, in StillTankHexagonal).
+TEST(FluidValidation, StillTankSmallKernel) { run_still_tank(1.385, Lattice::square); }
+TEST(FluidValidation, StillTankHexagonal) { run_still_tank(1.3, Lattice::hexagonal, false); }
 
 // Dam break on a dry bed: surge front vs Martin & Moyce (1952) and Koshizuka & Oka (1996).
 struct DamBreakErrors {

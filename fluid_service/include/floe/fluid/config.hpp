@@ -11,6 +11,8 @@ namespace floe::fluid {
 
 enum class WavemakerType { none, regular, solitary, focused };
 enum class WallSlip { free_slip, no_slip };
+// Initial arrangement of the water particles (docs/fluid-model.md, lattice stability).
+enum class Lattice { square, hexagonal };
 
 struct WavemakerConfig {
   WavemakerType type = WavemakerType::none;
@@ -48,6 +50,7 @@ struct FluidConfig {
   double xsph_eps = 0.1;    // XSPH (Eq. 12)
   double cfl = 0.25;        // coefficient of Eq. 15
   WallSlip wall_slip = WallSlip::free_slip;
+  Lattice lattice = Lattice::square;  // start lattice; area per particle dx^2 either way
   int reorder_interval = 20;  // steps between cell-order reorderings
   double settle_time = 0.0;   // s of velocity damping at the start (still water)
   // Geometry: tank [0, length] x [0, height] with walls at x = 0 (or the piston), x = length

@@ -164,6 +164,7 @@ class FluidSolver {
   PistonState piston_;
   double x_min_ = 0, x_max_ = 0, y_min_ = 0, y_max_ = 0;  // domain for the lost-particle check
   std::uint64_t pairs_ = 0;
+  double particle_area_ = 0.0;  // area per particle of the start lattice (dx^2 on a square one)
   Timers timers_;
 
   std::unique_ptr<coupling::Interface> interface_;
