@@ -6,6 +6,8 @@ add_library(floe_ice
   src/separation.cpp
   src/parse_ice_section.cpp
   src/ice_solver.cpp
+  src/reference_configuration.cpp
+  src/total_lagrangian.cpp
   src/ice_output.cpp
 )
 target_include_directories(floe_ice PUBLIC include)

@@ -42,7 +42,7 @@ void BondList::rebuild_adjacency() {
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
   adj_.resize(start_[n]);
   std::vector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
-  // Bonds are ordered by (i, j) with i < j, so each particle's list ends up sorted by j.
+  // Bonds are grouped by i (i < j), so each list is in a fixed order (not sorted by index).
   for (std::size_t b = 0; b < bonds_.size(); ++b) {
     if (broken_[b]) continue;
     adj_[cursor[bonds_[b].j]++] = bonds_[b].i;

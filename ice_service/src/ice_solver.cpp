@@ -42,7 +42,8 @@ void IceSolver::build_particles() {
   for (auto* v : {&x0_, &y0_, &x_, &y_, &vx_, &vy_, &rho_, &mass_, &volume_, &sxx_, &syy_, &sxy_,
                   &szz_, &eps_p_, &aix_, &aiy_, &ax_, &ay_, &fx_ext_, &fy_ext_, &fx_load_,
                   &fy_load_, &fixed_vx_, &fixed_vy_, &xsph_x_, &xsph_y_, &drho_, &qxx_, &qyy_,
-                  &qxy_, &rxx_, &ryy_, &rxy_, &lxx_, &lxy_, &lyx_, &lyy_})
+                  &qxy_, &rxx_, &ryy_, &rxy_, &lxx_, &lxy_, &lyx_, &lyy_, &fxx_, &fxy_, &fyx_,
+                  &fyy_, &pxx_, &pxy_, &pyx_, &pyy_})
     v->assign(n, 0.0);
   id_.resize(n);
   fix_vx_.assign(n, 0);
@@ -74,7 +75,7 @@ void IceSolver::build_particles() {
   }
 
   bonds_.build(x0_, y0_, support_);
-  piece_count_ = label_pieces(bonds_, n, piece_);
+  update_pieces();
 }
 
 void IceSolver::apply_initial_velocity() {
@@ -255,6 +256,11 @@ void IceSolver::update_density_and_stress(double dt) {
 // Eq. 11: a_i = sum_j m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2 - Pi_ij I
 //                          + f_ij^n (R_i + R_j)) grad_i W_ij   (gravity and F / m in kick()).
 void IceSolver::compute_accelerations() {
+  if (cfg_.formulation == IceFormulation::total_lagrangian) compute_accelerations_total_lagrangian();
+  else compute_accelerations_updated();
+}
+
+void IceSolver::compute_accelerations_updated() {
   const std::size_t n = size();
   const double eps = cfg_.artificial_stress;
   const int expo = cfg_.artificial_stress_exponent;
@@ -305,7 +311,11 @@ void IceSolver::compute_accelerations() {
   }
 }
 
-void IceSolver::update_pieces() { piece_count_ = label_pieces(bonds_, size(), piece_); }
+void IceSolver::update_pieces() {
+  piece_count_ = label_pieces(bonds_, size(), piece_);
+  if (cfg_.formulation == IceFormulation::total_lagrangian)
+    reference_.rebuild(bonds_, x0_, y0_, kernel_, dx_, cfg_.reference_fit);
+}
 
 void IceSolver::substep(double dt) {
   const std::size_t n = size();
@@ -317,7 +327,8 @@ void IceSolver::substep(double dt) {
     x_[i] += 0.5 * dt * (vx_[i] + xsph_x_[i]);
     y_[i] += 0.5 * dt * (vy_[i] + xsph_y_[i]);
   }
-  update_density_and_stress(dt);
+  if (cfg_.formulation == IceFormulation::total_lagrangian) update_stress_total_lagrangian(dt);
+  else update_density_and_stress(dt);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     x_[i] += 0.5 * dt * (vx_[i] + xsph_x_[i]);

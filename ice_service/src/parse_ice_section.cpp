@@ -62,6 +62,10 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
   cfg.model = ice.choice("model", {"elastoplastic", "elastic"}, "elastoplastic") == "elastic"
                   ? IceModel::elastic
                   : IceModel::elastoplastic;
+  cfg.formulation = ice.choice("formulation", {"total_lagrangian", "updated_lagrangian"},
+                               "total_lagrangian") == "updated_lagrangian"
+                        ? IceFormulation::updated_lagrangian
+                        : IceFormulation::total_lagrangian;
   cfg.material = parse_material(ice.child("material"));
 
   if (ice.has("dx") || !shared_dx) cfg.dx = ice.positive("dx");
@@ -89,6 +93,21 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
     cfg.viscosity_alpha = n->non_negative("viscosity_alpha", cfg.viscosity_alpha);
     cfg.viscosity_beta = n->non_negative("viscosity_beta", cfg.viscosity_beta);
     cfg.hourglass_alpha = n->non_negative("hourglass_alpha", cfg.hourglass_alpha);
+    cfg.hourglass_stiffness = n->non_negative("hourglass_stiffness", cfg.hourglass_stiffness);
+    const bool total = cfg.formulation == IceFormulation::total_lagrangian;
+    if (n->has("reference_fit") && !total)
+      n->fail("reference_fit", "applies to ice.formulation: total_lagrangian only; expected it "
+                               "unset with updated_lagrangian");
+    cfg.reference_fit = n->choice("reference_fit", {"quadratic", "linear"}, "quadratic") == "linear"
+                            ? ReferenceFit::linear
+                            : ReferenceFit::quadratic;
+    for (const char* key : {"artificial_stress", "artificial_stress_exponent", "hourglass_alpha"})
+      if (total && n->has(key))
+        n->fail(key, "applies to ice.formulation: updated_lagrangian only; expected it unset "
+                     "with total_lagrangian (no tensile instability there)");
+    if (!total && n->has("hourglass_stiffness"))
+      n->fail("hourglass_stiffness", "applies to ice.formulation: total_lagrangian only; expected "
+                                     "it unset with updated_lagrangian (use hourglass_alpha)");
     cfg.artificial_stress = n->non_negative("artificial_stress", cfg.artificial_stress);
     cfg.artificial_stress_exponent =
         static_cast<int>(n->integer("artificial_stress_exponent", cfg.artificial_stress_exponent));

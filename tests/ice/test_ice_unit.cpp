@@ -10,6 +10,7 @@
 #include "floe/ice/artificial_stress.hpp"
 #include "floe/ice/constitutive.hpp"
 #include "floe/ice/ice_solver.hpp"
+#include "floe/ice/reference_configuration.hpp"
 #include "floe/ice/separation.hpp"
 #include "floe/ice/sfdi.hpp"
 #include "floe/sph/kernel.hpp"
@@ -32,6 +33,83 @@ DruckerPrager ice_dp() {
   m.youngs_modulus = 1.0e9;
   m.flexural_strength = 5.0e5;
   return derive_drucker_prager(m);
+}
+
+// --- total-Lagrangian reference fits -----------------------------------------------------------
+// sum_j u_ji g_ij^T on a 20 x 8 lattice, for every particle (interior, edges, corners).
+struct LatticeFits {
+  std::vector<double> x, y;
+  BondList bonds;
+  ReferenceConfiguration ref;
+  LatticeFits(ReferenceFit fit) {
+    const double dx = 0.01;
+    for (int j = 0; j < 8; ++j)
+      for (int i = 0; i < 20; ++i) {
+        x.push_back((i + 0.5) * dx);
+        y.push_back((j + 0.5) * dx);
+      }
+    bonds.build(x, y, 2.6 * dx);
+    ref.rebuild(bonds, x, y, sph::WendlandC2(1.3 * dx), dx, fit);
+  }
+  template <class U>  // u(X, Y) -> {ux, uy}
+  Mat2 gradient(std::size_t i, U u) const {
+    Mat2 g;
+    const auto [uix, uiy] = u(x[i], y[i]);
+    std::size_t k = 0;
+    for (std::uint32_t j : bonds.neighbours(i)) {
+      const auto [ujx, ujy] = u(x[j], y[j]);
+      g.xx += (ujx - uix) * ref.gx(i)[k];
+      g.xy += (ujx - uix) * ref.gy(i)[k];
+      g.yx += (ujy - uiy) * ref.gx(i)[k];
+      g.yy += (ujy - uiy) * ref.gy(i)[k];
+      ++k;
+    }
+    return g;
+  }
+};
+
+TEST(IceUnit, ReferenceFitsReproduceLinearFieldsAndRotations) {
+  for (ReferenceFit fit : {ReferenceFit::quadratic, ReferenceFit::linear}) {
+    const LatticeFits f(fit);
+    const double th = 0.7, c = std::cos(th), s = std::sin(th);
+    for (std::size_t i = 0; i < f.x.size(); ++i) {
+      ASSERT_TRUE(f.ref.spans_plane(i));
+      // x = R X + t: F = R exactly (objective kinematics: L = dF/dt F^-1 is the spin).
+      const Mat2 F = f.gradient(i, [&](double X, double Y) {
+        return std::pair{c * X - s * Y + 0.3, s * X + c * Y - 0.1};
+      });
+      EXPECT_NEAR(F.xx, c, 1e-12);
+      EXPECT_NEAR(F.xy, -s, 1e-12);
+      EXPECT_NEAR(F.yx, s, 1e-12);
+      EXPECT_NEAR(F.yy, c, 1e-12);
+      // g_ji is found through reverse(): j's weight for its neighbour i.
+      std::size_t k = 0;
+      for (std::uint32_t j : f.bonds.neighbours(i)) {
+        const std::uint32_t back = f.ref.reverse(i)[k++];
+        EXPECT_EQ(f.bonds.neighbours(j)[back], i);
+      }
+    }
+  }
+}
+
+// Pure bending u = -k x y, v = k x^2 / 2: the quadratic fit gives the bending strain of the
+// particle's own row at the faces and corners (what the yield test sees); the linear fit gives
+// it at the neighbourhood's centroid, inside the face.
+TEST(IceUnit, QuadraticReferenceFitIsExactForBendingAtTheFaces) {
+  const double kappa = 2.0;
+  auto bend = [&](double X, double Y) { return std::pair{-kappa * X * Y, 0.5 * kappa * X * X}; };
+  const LatticeFits quad(ReferenceFit::quadratic), lin(ReferenceFit::linear);
+  double worst_linear = 0.0;
+  for (std::size_t i = 0; i < quad.x.size(); ++i) {
+    ASSERT_TRUE(quad.ref.quadratic(i));
+    const Mat2 g = quad.gradient(i, bend);
+    EXPECT_NEAR(g.xx, -kappa * quad.y[i], 1e-12);
+    EXPECT_NEAR(g.xy, -kappa * quad.x[i], 1e-12);
+    EXPECT_NEAR(g.yx, kappa * quad.x[i], 1e-12);
+    EXPECT_NEAR(g.yy, 0.0, 1e-12);
+    worst_linear = std::max(worst_linear, std::abs(lin.gradient(i, bend).xx + kappa * lin.y[i]));
+  }
+  EXPECT_GT(worst_linear, 0.1 * kappa * 0.01) << "the linear fit should be off at the faces";
 }
 
 // --- SFDI (Eq. 13) ---------------------------------------------------------------------------
@@ -262,8 +340,13 @@ TEST(IceUnit, PiecesAfterACut) {
 // No external force, no gravity, no clamps: linear momentum is conserved to round-off (the pair
 // terms are antisymmetric) and angular momentum to the small error of SPH's non-symmetric
 // stress moments over a rotating, vibrating block.
-TEST(IceUnit, MomentumConservedWithoutExternalForce) {
+// Both formulations: total_lagrangian conserves angular momentum exactly in exact arithmetic
+// (sum_j V0 P_i g_ij x_ji^T = V0 J sigma is symmetric), the updated Eq. 11 only approximately.
+class MomentumConserved : public ::testing::TestWithParam<IceFormulation> {};
+
+TEST_P(MomentumConserved, WithoutExternalForce) {
   IceConfig c = small_block(0.2, 0.1);
+  c.formulation = GetParam();
   c.initial_velocity.profile = InitialVelocity::Profile::rotation;
   c.initial_velocity.angular_velocity = 5.0;
   IceSolver s(c);
@@ -276,8 +359,13 @@ TEST(IceUnit, MomentumConservedWithoutExternalForce) {
   const double p_scale = 5.0 * 0.1 * 890.0 * 0.02;  // omega * size * mass
   EXPECT_NEAR(t1.momentum_x, t0.momentum_x, 1e-10 * p_scale);
   EXPECT_NEAR(t1.momentum_y, t0.momentum_y, 1e-10 * p_scale);
-  EXPECT_NEAR(t1.angular_momentum / t0.angular_momentum, 1.0, 1e-3);
+  EXPECT_NEAR(t1.angular_momentum / t0.angular_momentum, 1.0,
+              GetParam() == IceFormulation::total_lagrangian ? 1e-6 : 1e-3);
 }
+
+INSTANTIATE_TEST_SUITE_P(IceUnit, MomentumConserved,
+                         ::testing::Values(IceFormulation::total_lagrangian,
+                                           IceFormulation::updated_lagrangian));
 
 // --- checkpoint and determinism --------------------------------------------------------------
 IceConfig cantilever() {

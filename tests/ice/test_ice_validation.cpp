@@ -117,9 +117,10 @@ PlateResult run_plate(const std::vector<std::string>& overrides) {
   return r;
 }
 
-// Known failure (docs/ice-model.md, "Calibration and validation results"): at H/dx = 10 the
-// period is +42% at V_f = 0.01 and +12% at V_f = 0.001; kept under `long` until fixed.
-TEST(IceValidationLong, OscillatingPlatePeriod) {
+// V_f = 0.01 (the brief's amplitude, tip deflection 12% of L). The total-Lagrangian default gives
+// +4.3% here and +4.2% at V_f = 0.001; the paper's updated form (formulation:
+// updated_lagrangian) gives +42% and +12.8% (tensile instability, docs/ice-model.md).
+TEST(IceValidation, OscillatingPlatePeriod) {
   const PlateResult r = run_plate({});
   EXPECT_NEAR(r.theory, 0.254, 0.001);
   ASSERT_GE(r.crossings, 5) << "the plate should swing through several periods";
@@ -127,8 +128,9 @@ TEST(IceValidationLong, OscillatingPlatePeriod) {
   EXPECT_GT(r.min_distance_over_dx, 0.5) << "particles clumped";
 }
 
-// Linear regime (V_f = 0.001): separates the discretisation error from the amplitude effect.
-TEST(IceValidationLong, OscillatingPlateLinear) {
+// Linear regime (V_f = 0.001): separates the discretisation error from the amplitude effect;
+// the period must not depend on the amplitude at V_f <= 0.01.
+TEST(IceValidation, OscillatingPlateLinear) {
   const PlateResult r = run_plate({"ice.initial_velocity.amplitude=0.001", "run.t_end=0.6"});
   ASSERT_GE(r.crossings, 4);
   EXPECT_NEAR(r.period / r.theory, 1.0, 0.05);
@@ -198,6 +200,8 @@ TEST(IceValidation, UniaxialCompressionYield) {
 struct BendingResult {
   double initiation_stress = 0.0, break_stress = 0.0, break_x = 1e9;
   double failure_stress = 0.0;  // accumulated plastic strain 0.1 at mid-span (the paper's criterion)
+  double failure_time = 0.0, break_time = 0.0;
+  double span = 0.0;  // between the support centres
   std::size_t pieces = 0;
   double sigma_f = 0.0;
 };
@@ -216,6 +220,7 @@ BendingResult run_bending(const std::vector<std::string>& ov, bool stop_at_first
     else if (ns < 2) xs[ns++] = 0.5 * (g.box.x0 + g.box.x1);
   }
   span = std::abs(xs[1] - xs[0]);
+  r.span = span;
   const double d = c.ice.floe.thickness;
   const double xmid = 0.5 * (xs[0] + xs[1]);
   const double cr = s.drucker_prager().cohesion_residual;
@@ -234,10 +239,12 @@ BendingResult run_bending(const std::vector<std::string>& ov, bool stop_at_first
       for (std::size_t i = 0; i < s.size(); ++i)
         if (std::abs(s.x()[i] - xmid) < 3.0 * c.ice.dx && s.plastic_strain()[i] >= 0.1) {
           r.failure_stress = flexural(s.time());
+          r.failure_time = s.time();
           break;
         }
     if (r.break_stress == 0.0 && !s.break_events().empty()) {
       r.break_stress = flexural(s.time());
+      r.break_time = s.time();
       r.break_x = s.break_events().front().x;
     }
     if (stop_at_first_break && r.break_stress > 0.0) break;
@@ -261,18 +268,31 @@ BendingResult run_bending(const std::vector<std::string>& ov, bool stop_at_first
 
 // The beam fails at mid-span when its flexural stress 3FL/(2bd^2) reaches sigma_f (within 15%).
 // Failure is measured as the paper measures breakup (Section 5.1.2): the accumulated plastic
-// strain reaching 0.1. The separation of Eq. 40 follows once the crack has opened by 0.5-1 dx,
-// so the first broken bond comes a little later; it must still be at mid-span.
+// strain reaching 0.1. The particle row nearest the face sits at (1 - dx/d) of the fibre
+// distance and the load pad lowers the mid-span moment by 2.5%, so at d/dx = 20 the bottom row
+// reaches sigma_f at about 1.08 sigma_f of the formula. The dry separation of Eq. 40 needs the
+// crack to open by 1.0 dx, which takes the hinge part of a bending period while the ramp goes
+// on, so the first broken bond comes later; it must come within one period of the beam's first
+// mode (simply supported Euler-Bernoulli, plane strain) and at mid-span.
 TEST(IceValidation, ThreePointBendingCracksAtFlexuralStrength) {
   const BendingResult r = run_bending({}, true);
   ASSERT_GT(r.failure_stress, 0.0) << "the beam never failed";
   EXPECT_NEAR(r.failure_stress / r.sigma_f, 1.0, 0.15);
   ASSERT_GT(r.break_stress, 0.0) << "the beam never cracked";
   EXPECT_GE(r.break_stress, r.failure_stress);
-  EXPECT_LT(r.break_stress / r.sigma_f, 1.25) << "the bonds separate long after the material failed";
+  const auto c = test::load_case("ice_bending");
+  const auto& m = c.ice.material;
+  const double d = c.ice.floe.thickness, span = r.span;
+  const double omega1 = std::pow(std::numbers::pi / span, 2) *
+                        std::sqrt(m.youngs_modulus / (1.0 - m.poisson_ratio * m.poisson_ratio) *
+                                  d * d / (12.0 * m.density));
+  EXPECT_LT(r.break_time - r.failure_time, 2.0 * std::numbers::pi / omega1)
+      << "the bonds separate long after the material failed";
   EXPECT_LT(std::abs(r.break_x), 0.05) << "the first crack is not at mid-span";
-  std::printf("[ measure  ] bending: plastic strain 0.1 at %.3f sigma_f, first broken bond at %.3f sigma_f\n",
-              r.failure_stress / r.sigma_f, r.break_stress / r.sigma_f);
+  std::printf("[ measure  ] bending: plastic strain 0.1 at %.3f sigma_f, first broken bond at %.3f "
+              "sigma_f, %.2f ms later (first-mode period %.2f ms)\n",
+              r.failure_stress / r.sigma_f, r.break_stress / r.sigma_f,
+              1e3 * (r.break_time - r.failure_time), 2e3 * std::numbers::pi / omega1);
 }
 
 // Known failure: after the crack the compressed top fibre stays bonded and the beam folds

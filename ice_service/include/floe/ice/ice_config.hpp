@@ -8,10 +8,17 @@
 
 #include "floe/config/section.hpp"
 #include "floe/ice/material.hpp"
+#include "floe/ice/reference_configuration.hpp"
 
 namespace floe::ice {
 
 enum class IceModel { elastoplastic, elastic };
+
+// updated_lagrangian: the paper's Eq. 11 momentum and Eq. 13 SFDI on the current positions,
+// with Eq. 8 continuity and the artificial stress. total_lagrangian (default): the same SFDI
+// gradient and constitutive update on the initial bond geometry, the energy-conjugate force
+// and rho = rho_I / J (reference_configuration.hpp; docs/ice-model.md "Formulation").
+enum class IceFormulation { total_lagrangian, updated_lagrangian };
 
 // Axis-aligned box [x0, x1] x [y0, y1] selecting the particles of a group.
 struct Box {
@@ -55,6 +62,8 @@ struct Floe {
 
 struct IceConfig {
   IceModel model = IceModel::elastoplastic;
+  IceFormulation formulation = IceFormulation::total_lagrangian;
+  ReferenceFit reference_fit = ReferenceFit::quadratic;  // total_lagrangian's gradient fit
   Material material;
   Floe floe;
   double dx = 0.0;             // initial particle spacing [m]
@@ -62,7 +71,8 @@ struct IceConfig {
   double cfl = 0.3;            // Eq. 14 factor: dt_I <= cfl h / q_I
   double viscosity_alpha = 0.1;  // Monaghan artificial viscosity (Eq. 11)
   double viscosity_beta = 0.0;
-  double hourglass_alpha = 0.0;  // viscosity on the non-linear part of v_ij (not in the paper)
+  double hourglass_alpha = 0.0;  // updated: viscosity on the non-linear part of v_ij (not in the paper)
+  double hourglass_stiffness = 0.0;  // total: spring on the non-linear part of x_ji, in units of E
   double artificial_stress = 0.1;   // eps of Gray et al. (0.3 there: unstable here, see docs)
   int artificial_stress_exponent = 4;  // n of f_ij^n
   double xsph = 0.1;           // eps-bar of Eq. 12

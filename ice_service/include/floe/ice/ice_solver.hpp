@@ -11,6 +11,9 @@
 //   rho^{n+1}, sigma^{n+1} (Jaumann + Drucker-Prager, Appendix A)
 //   x^{n+1} = x^{n+1/2} + dt/2 (v^{n+1/2} + XSPH)
 //   a^{n+1} from sigma^{n+1} at x^{n+1} (Eq. 11) + g + F_ext / m
+// That is the paper's updated-Lagrangian form (formulation: updated_lagrangian). The default,
+// total_lagrangian, takes L and the stress force on the initial bond geometry instead and the
+// density from J (reference_configuration.hpp, docs/ice-model.md "Formulation").
 //   v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
 //   separation test (Eq. 40) and pieces.
 #include <cstdint>
@@ -23,6 +26,7 @@
 #include "floe/ice/bonds.hpp"
 #include "floe/ice/ice_config.hpp"
 #include "floe/ice/material.hpp"
+#include "floe/ice/reference_configuration.hpp"
 #include "floe/ice/separation.hpp"
 #include "floe/ice/stress.hpp"
 #include "floe/sph/cell_grid.hpp"
@@ -133,8 +137,13 @@ class IceSolver {
   void kick(double half_dt, bool record_acceleration);
   void compute_xsph();
   void update_density_and_stress(double dt);
-  void compute_accelerations();
-  void update_pieces();
+  void compute_accelerations();  // dispatches on cfg_.formulation
+  void compute_accelerations_updated();  // Eq. 11
+  void update_stress_total_lagrangian(double dt);
+  void compute_accelerations_total_lagrangian();
+  Mat2 reference_gradient(std::size_t i, std::span<const double> ux, std::span<const double> uy,
+                          std::span<const double> cx, std::span<const double> cy) const;
+  void update_pieces();  // after bonds break: piece labels and the reference neighbourhoods
 
   IceConfig cfg_;
   DruckerPrager dp_;
@@ -162,6 +171,9 @@ class IceSolver {
   std::vector<double> xsph_x_, xsph_y_, drho_;
   std::vector<double> lxx_, lxy_, lyx_, lyy_;  // velocity gradient of the last stress update
   std::vector<double> qxx_, qyy_, qxy_, rxx_, ryy_, rxy_;
+  // total-Lagrangian: F at the last force evaluation and A_i = V0 P M^-1
+  ReferenceConfiguration reference_;
+  std::vector<double> fxx_, fxy_, fyx_, fyy_, pxx_, pxy_, pyx_, pyy_;
   // bonds, fracture
   BondList bonds_;
   std::vector<std::int64_t> piece_;
