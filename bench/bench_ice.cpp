@@ -1,5 +1,6 @@
 // Ice solver sub-steps per second for floes of ~1.2k, 5k and 20k particles on 1 and 2
-// threads. items_per_second = particle sub-steps per second.
+// threads, in both formulations (updated = 1: the paper's Eq. 11 form; 0: the total-Lagrangian
+// default). items_per_second = particle sub-steps per second.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -22,7 +23,10 @@ floe::ice::IceConfig floe_of(long particles) {
 
 void BM_IceSubstep(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
-  floe::ice::IceSolver s(floe_of(state.range(0)));
+  floe::ice::IceConfig c = floe_of(state.range(0));
+  c.formulation = state.range(2) ? floe::ice::IceFormulation::updated_lagrangian
+                                 : floe::ice::IceFormulation::total_lagrangian;
+  floe::ice::IceSolver s(c);
   std::vector<double> fx(s.size(), 0.0), fy(s.size(), s.mass()[0] * 9.81);  // buoyancy-like
   s.set_external_force(fx, fy);
   const double dt = s.dt_bound();
@@ -32,8 +36,8 @@ void BM_IceSubstep(benchmark::State& state) {
 }
 
 BENCHMARK(BM_IceSubstep)
-    ->ArgsProduct({{1200, 5000, 20000}, {1, 2}})
-    ->ArgNames({"particles", "threads"})
+    ->ArgsProduct({{1200, 5000, 20000}, {1, 2}, {0, 1}})
+    ->ArgNames({"particles", "threads", "updated"})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 
