@@ -28,6 +28,7 @@ const char* schedule_name(ScheduleKind kind) {
     case ScheduleKind::serial_frozen_force: return "serial_frozen_force";
     case ScheduleKind::per_substep_force: return "per_substep_force";
     case ScheduleKind::concurrent: return "concurrent";
+    case ScheduleKind::subiterated: return "subiterated";
   }
   return "?";
 }
@@ -58,10 +59,14 @@ RunSettings read_run(const config::Section& root) {
   r.t_end_s = run.positive("t_end");
   r.output_interval_s = run.positive("output_interval", r.t_end_s / 10.0);
   const std::string sched = run.choice(
-      "schedule", {"serial_frozen_force", "per_substep_force", "concurrent"}, "serial_frozen_force");
+      "schedule", {"serial_frozen_force", "per_substep_force", "concurrent", "subiterated"}, "serial_frozen_force");
   r.schedule = sched == "per_substep_force" ? ScheduleKind::per_substep_force
                : sched == "concurrent"      ? ScheduleKind::concurrent
+               : sched == "subiterated"     ? ScheduleKind::subiterated
                                             : ScheduleKind::serial_frozen_force;
+  r.subiterations = run.integer("subiterations", 10);
+  if (r.subiterations < 1) run.fail("subiterations", "expected a positive integer");
+  r.subiteration_tolerance = run.positive("subiteration_tolerance", 1e-3);
   r.checkpoint_every = run.integer("checkpoint_every", 0);
   if (r.checkpoint_every < 0) run.fail("checkpoint_every", "expected 0 (off) or a positive number of macro steps");
   r.max_substeps = run.integer("max_substeps", 1000);

@@ -464,7 +464,7 @@ int Run::execute() {
       snapshot();
       next_output_s_ = case_.run.output_interval_s;
     }
-    auto schedule = make_schedule(case_.run.schedule);
+    auto schedule = make_schedule(case_.run.schedule, fs::absolute(out_ / "subiteration"));
     const std::uint64_t first_step = state_.macro_step;
     const double eps = 1e-12 * case_.run.t_end_s;
     while (state_.time_s < case_.run.t_end_s - eps) {

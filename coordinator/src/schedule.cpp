@@ -1,6 +1,7 @@
 #include "floe/coordinator/schedule.hpp"
 
 #include <cmath>
+#include <vector>
 #include <stdexcept>
 
 namespace floe::coordinator {
@@ -143,6 +144,102 @@ class Concurrent final : public Schedule {
   }
 };
 
+// Strong coupling by sub-iterations (the paper's closing remark; Kuettler & Wall, Comput. Mech.
+// 43, 2008): the macro step is repeated from the saved state at t^k until the force that drove
+// the ice over it is consistent with the fluid's answer. The iterate F is held fixed over the n
+// ice sub-steps; its target is the trapezoidal mean of the forces at both ends of the step,
+//   G(F) = (Phi^k + Phi^{k+1}(F)) / 2,
+// Phi^{k+1}(F) the fluid's Eq. 19 force after its step with the ice that F produced. The fixed
+// point is relaxed with Aitken's dynamic factor,
+//   F_{j+1} = F_j + omega_j r_j,  r_j = G(F_j) - F_j,
+//   omega_j = -omega_{j-1} r_{j-1} . (r_j - r_{j-1}) / |r_j - r_{j-1}|^2,
+// and the last evaluated pass is kept once |r_j| <= tolerance |G(F_j)| (or after
+// run.subiterations passes). The ice service leaves out its half-kick correction under this
+// schedule: F already is the step's mean force. omega_0 is fixed, so the schedule carries no
+// state between macro steps and a resumed run stays exact.
+class Subiterated final : public Schedule {
+ public:
+  explicit Subiterated(std::filesystem::path scratch) : scratch_(std::move(scratch)) {}
+  const char* name() const override { return "subiterated"; }
+  void advance(CouplingState& s, const Peers& peers, const RunSettings& run) override {
+    if (!peers.ice || !peers.fluid) return serial_.advance(s, peers, run);
+    if (scratch_.empty()) throw std::logic_error("subiterated schedule: no scratch folder");
+    const StepChoice c = choice_for(s, peers, run);
+    std::filesystem::create_directories(scratch_);
+    const std::string fluid_file = (scratch_ / "fluid.bin").string(), ice_file = (scratch_ / "ice.bin").string();
+    save(*peers.fluid, s, fluid_file);
+    save(*peers.ice, s, ice_file);
+    const floe::v1::CouplingForces phi_k = s.fluid.forces_on_ice();
+    const floe::v1::Points points = s.fluid.fluid_near_ice();
+    const int n = phi_k.fx_size();
+    std::vector<double> f(2 * n), g(2 * n), r(2 * n), r_prev;
+    for (int i = 0; i < n; ++i) {
+      f[2 * i] = phi_k.fx(i);
+      f[2 * i + 1] = phi_k.fy(i);
+    }
+    floe::v1::CouplingForces force = phi_k;
+    double omega = kOmega0;
+    for (long j = 0;; ++j) {
+      if (j > 0) {
+        restore(*peers.fluid, s, fluid_file);
+        restore(*peers.ice, s, ice_file);
+      }
+      for (int i = 0; i < n; ++i) {
+        force.set_fx(i, f[2 * i]);
+        force.set_fy(i, f[2 * i + 1]);
+      }
+      Envelope ice_req = ice_step_envelope(s, c.dt_ice, c.n, force, points);
+      s.ice = take_ice(peers.ice->request(ice_req));
+      Envelope fluid_req = fluid_step_envelope(s, c.dt_fluid, s.ice.ice(), false);
+      s.fluid = take_fluid(peers.fluid->request(fluid_req));
+      const auto& phi = s.fluid.forces_on_ice();
+      if (phi.fx_size() != n) throw std::runtime_error("subiterated schedule: the fluid's force changed size");
+      double rr = 0.0, gg = 0.0;
+      for (int i = 0; i < n; ++i) {
+        g[2 * i] = 0.5 * (phi_k.fx(i) + phi.fx(i));
+        g[2 * i + 1] = 0.5 * (phi_k.fy(i) + phi.fy(i));
+      }
+      for (int q = 0; q < 2 * n; ++q) {
+        r[q] = g[q] - f[q];
+        rr += r[q] * r[q];
+        gg += g[q] * g[q];
+      }
+      if (rr <= run.subiteration_tolerance * run.subiteration_tolerance * gg || j + 1 >= run.subiterations) break;
+      if (j > 0) {
+        double num = 0.0, den = 0.0;
+        for (int q = 0; q < 2 * n; ++q) {
+          const double d = r[q] - r_prev[q];
+          num += r_prev[q] * d;
+          den += d * d;
+        }
+        if (den > 0.0) omega = -omega * num / den;
+      }
+      for (int q = 0; q < 2 * n; ++q) f[q] += omega * r[q];
+      r_prev = r;
+    }
+    record(s, c);
+  }
+
+ private:
+  static constexpr double kOmega0 = 0.5;
+  static void save(Peer& p, const CouplingState& s, const std::string& path) {
+    Envelope e;
+    stamp(e, s);
+    e.mutable_checkpoint_save()->set_path(path);
+    if (!p.request(e).has_checkpoint_saved())
+      throw std::runtime_error(p.name() + " service did not save its state for the subiterated schedule");
+  }
+  static void restore(Peer& p, const CouplingState& s, const std::string& path) {
+    Envelope e;
+    stamp(e, s);
+    e.mutable_checkpoint_restore()->set_path(path);
+    if (!p.request(e).has_checkpoint_restored())
+      throw std::runtime_error(p.name() + " service did not restore its state for the subiterated schedule");
+  }
+  std::filesystem::path scratch_;
+  SerialFrozenForce serial_;
+};
+
 }  // namespace
 
 Envelope ice_step_envelope(const CouplingState& s, double dt, std::uint32_t substeps,
@@ -168,11 +265,12 @@ Envelope fluid_step_envelope(const CouplingState& s, double dt, const floe::v1::
   return e;
 }
 
-std::unique_ptr<Schedule> make_schedule(ScheduleKind kind) {
+std::unique_ptr<Schedule> make_schedule(ScheduleKind kind, const std::filesystem::path& scratch) {
   switch (kind) {
     case ScheduleKind::serial_frozen_force: return std::make_unique<SerialFrozenForce>();
     case ScheduleKind::per_substep_force: return std::make_unique<PerSubstepForce>();
     case ScheduleKind::concurrent: return std::make_unique<Concurrent>();
+    case ScheduleKind::subiterated: return std::make_unique<Subiterated>(scratch);
   }
   throw std::logic_error("unknown schedule");
 }

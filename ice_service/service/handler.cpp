@@ -46,7 +46,10 @@ void add(floe::v1::IceStepReply& r, const std::string& name, double value) {
 
 class IceAdapter final : public service_kit::SolverAdapter {
  public:
-  explicit IceAdapter(ice::IceConfig cfg) : solver_(std::move(cfg)), zero_(solver_.size(), 0.0) {}
+  // half_kick_correction: false under the subiterated schedule, whose frozen force already is
+  // the macro step's mean force (coordinator/src/schedule.cpp).
+  IceAdapter(ice::IceConfig cfg, bool half_kick_correction)
+      : solver_(std::move(cfg)), zero_(solver_.size(), 0.0), half_kick_correction_(half_kick_correction) {}
 
   void step(const service_kit::Envelope& request, service_kit::Envelope& reply) override {
     if (!request.has_ice_step_request())
@@ -75,7 +78,7 @@ class IceAdapter final : public service_kit::SolverAdapter {
       // the one-sided Phi^k, which pumps energy into the floe's heave on the compressible water
       // at a rate ~ (omega T)^2 / 4 per step (docs/coupling.md).
       const bool have_now = f.fx_size() != 0;
-      if (prev_t_ > 0.0) {
+      if (half_kick_correction_ && prev_t_ > 0.0) {
         dfx_.resize(n);
         dfy_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -181,6 +184,7 @@ class IceAdapter final : public service_kit::SolverAdapter {
   bool started_ = false;
   std::vector<double> prev_fx_, prev_fy_, dfx_, dfy_;  // Phi^{k-1}, for the half-kick correction
   double prev_t_ = 0.0;                                // its macro step n dt_I (0: none yet)
+  bool half_kick_correction_ = true;
   service_kit::SnapshotFolders snapshots_{"ice"};
 };
 
@@ -278,11 +282,14 @@ ice::IceConfig config_from_case(const config::Section& root) {
 }
 
 service_kit::Handler make_handler(const std::string& case_text, const std::string& label, const std::string& model) {
-  ice::IceConfig cfg = config_from_case(config::Section::parse_text(case_text, label));
+  const config::Section root = config::Section::parse_text(case_text, label);
+  ice::IceConfig cfg = config_from_case(root);
+  const bool subiterated = root.has("run") && root.child("run").has("schedule") &&
+                           root.child("run").text("schedule", "") == "subiterated";
   if (model == "elastoplastic") cfg.model = ice::IceModel::elastoplastic;
   if (model == "elastic") cfg.model = ice::IceModel::elastic;
   if (model == "rigid") return service_kit::make_handler(std::make_shared<RigidAdapter>(cfg), "ice");
-  return service_kit::make_handler(std::make_shared<IceAdapter>(std::move(cfg)), "ice");
+  return service_kit::make_handler(std::make_shared<IceAdapter>(std::move(cfg), !subiterated), "ice");
 }
 
 }  // namespace floe::ice_service

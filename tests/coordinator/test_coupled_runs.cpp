@@ -75,6 +75,28 @@ TEST(CoupledRun, StopAndResumeIsExact) {
   fs::remove_all(b);
 }
 
+// The subiterated schedule repeats each macro step from the services' saved state: the
+// multi-process run, the in-process run and a run stopped and resumed still give the same bits.
+TEST(CoupledRun, SubiteratedScheduleIsExactAcrossProcessesAndResume) {
+  const std::string sub = kSmall + " --set run.schedule=subiterated";
+  const fs::path a = scratch("sub_services"), b = scratch("sub_resumed");
+  ASSERT_EQ(run("run " + kCase + " --out " + a.string() + sub + " --stop-after 20", a.string() + ".log"), 0)
+      << slurp(a.string() + ".log");
+  ASSERT_EQ(run("run " + kCase + " --out " + b.string() + sub + " --stop-after 10 --in-process", b.string() + ".log"), 0)
+      << slurp(b.string() + ".log");
+  ASSERT_EQ(run("run --resume " + b.string() + " --stop-after 10 --in-process --no-progress --no-plots", b.string() + ".log2"),
+            0)
+      << slurp(b.string() + ".log2");
+  for (const char* f : {"fluid.bin", "ice.bin"}) {
+    const std::string sa = slurp(checkpoint_at(a, 20) / f), sb = slurp(checkpoint_at(b, 20) / f);
+    ASSERT_GT(sa.size(), 1000u) << f;
+    EXPECT_TRUE(sa == sb) << f << " differs";
+  }
+  EXPECT_EQ(slurp(a / "timeseries.csv"), slurp(b / "timeseries.csv"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 // Eqs. 14-15: at every macro step n is the largest integer with n dt_I within the fluid's
 // bound reported after the previous step (or 1 with the fluid's bound when that is smaller).
 TEST(CoupledRun, SubstepCountFollowsTheBounds) {

@@ -98,7 +98,9 @@ TEST(LightFloe, NoAlternatingAddedMassInstabilityPerExchange) {
 }
 
 // Acceptance criterion of the light floe (not met yet, docs/coupling.md "Open"): stable to
-// t = 1.5 s with the default schedule, within a particle spacing of its draft.
+// t = 1.5 s with the default schedule, within a particle spacing of its draft. Measured: at the
+// default n = 9 the floe is ejected by t ~ 0.03 s for fluid h/dx 1.3, 1.385 and 2.0 and with the
+// converged subiterated schedule as well; n = 1 survives 0.75 s but its force noise grows ~6.6/s.
 TEST(LightFloe, DISABLED_StableForTenTimeUnitsAtItsDraft) {
   double hmin, hmax, fmean;
   ASSERT_EQ(run_light_floe("floe_val_light_", "--set run.t_end=1.5", 0.5, hmin, hmax, fmean), 0);

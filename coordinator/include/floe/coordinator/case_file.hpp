@@ -10,7 +10,7 @@
 
 namespace floe::coordinator {
 
-enum class ScheduleKind { serial_frozen_force, per_substep_force, concurrent };
+enum class ScheduleKind { serial_frozen_force, per_substep_force, concurrent, subiterated };
 
 struct ServiceSettings {
   std::vector<std::string> command;  // executable and arguments; empty: the built-in service
@@ -32,6 +32,10 @@ struct RunSettings {
   ScheduleKind schedule = ScheduleKind::serial_frozen_force;
   long checkpoint_every = 0;        // macro steps; 0: only at the end
   long max_substeps = 1000;         // cap of n
+  // schedule subiterated: at most this many ice + fluid passes per macro step, stopping when the
+  // force residual is below subiteration_tolerance times the force (docs/coupling.md).
+  long subiterations = 10;
+  double subiteration_tolerance = 1e-3;
   long ice_only_substeps = 20;      // sub-steps per macro step when there is no fluid
   double depth_m = 0.0;             // water depth D for nondimensional outputs (0: none)
   double stop_after_fracture_s = 0.0;  // end the run this long after the first fracture (0: off)

@@ -1,6 +1,7 @@
 #pragma once
 // Coupling schedules (paper Sections 4.1 and 4.5): one macro step from t^k to t^{k+1}.
 // Interchangeable objects chosen by the case file's run.schedule, not branches in one loop.
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -45,7 +46,9 @@ class Schedule {
   virtual void advance(CouplingState& state, const Peers& peers, const RunSettings& run) = 0;
 };
 
-std::unique_ptr<Schedule> make_schedule(ScheduleKind kind);
+// scratch: a folder the subiterated schedule may use for the solvers' state at t^k (each
+// service saves and restores its own file there, as for a checkpoint).
+std::unique_ptr<Schedule> make_schedule(ScheduleKind kind, const std::filesystem::path& scratch = {});
 
 // Requests the initial state: the ice state (zero sub-steps) and Phi^0 from the fluid.
 void initialise_state(CouplingState& state, const Peers& peers);
