@@ -19,33 +19,55 @@ void FluidSolver::compute_continuity(double dt) {
   const double* vx = fp_.vx.data();
   const double* vy = fp_.vy.data();
   const double* rho = fp_.rho.data();
-  const double* m = fp_.mass.data();
   const double* grx = fp_.grx.data();
   const double* gry = fp_.gry.data();
   double* drho_out = fp_.drho.data();
-#pragma omp parallel for schedule(static)
+  const double* vol = vol_.data();  // m_j / rho_j^n
+  const double* wx = wp_.x.data();
+  const double* wy = wp_.y.data();
+  const double* wvx = wp_.vx.data();
+  const double* wvy = wp_.vy.data();
+  // Fluid neighbours first, then the wall dummies (NeighbourLists): two loops without a
+  // branch per pair, summed into one accumulator in the same order as one loop.
+  using simd::v2d, simd::bcast, simd::load2;
+  // Two pairs per SSE2 operation, summed in list order: the same bits as one pair at a time.
+#pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t* row = nbr_.row(i);
+    const std::uint32_t cf = nbr_.fluid_count[i];
     const std::uint32_t c = nbr_.count[i];
     const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ri = rho[i];
     const double gix = grx[i], giy = gry[i];
+    const v2d bxi = bcast(xi), byi = bcast(yi), bvxi = bcast(vxi), bvyi = bcast(vyi);
+    const v2d bri = bcast(ri), bgix = bcast(gix), bgiy = bcast(giy), bdh = bcast(dh_c0);
     double drho = 0.0;
-    for (std::uint32_t k = 0; k < c; ++k) {
+    std::uint32_t k = 0;
+    for (; k + 1 < cf; k += 2) {
+      const std::uint32_t j0 = row[k], j1 = row[k + 1];
+      const v2d dx = bxi - load2(x, j0, j1), dy = byi - load2(y, j0, j1);
+      const v2d r2 = dx * dx + dy * dy;
+      const v2d f = simd::gradient_factor(kernel_, simd::sqrt(r2));
+      const v2d t = continuity_pair(load2(vol, j0, j1), bri, load2(rho, j0, j1),
+                                    bvxi - load2(vx, j0, j1), bvyi - load2(vy, j0, j1), dx, dy,
+                                    r2, bgix, bgiy, load2(grx, j0, j1), load2(gry, j0, j1), bdh,
+                                    f * dx, f * dy);
+      drho += t[0];
+      drho += t[1];
+    }
+    for (; k < cf; ++k) {
       const std::uint32_t j = row[k];
-      if (j < nf) {
-        const double dx = xi - x[j], dy = yi - y[j];  // x_ij
-        const double r2 = dx * dx + dy * dy;
-        const double f = kernel_.gradient_factor(std::sqrt(r2));
-        const double rj = rho[j];
-        drho += continuity_pair(m[j] / rj, ri, rj, vxi - vx[j], vyi - vy[j], dx, dy, r2, gix,
-                                giy, grx[j], gry[j], dh_c0, f * dx, f * dy);
-      } else {
-        const std::size_t w = j - nf;
-        const double dx = xi - wp_.x[w], dy = yi - wp_.y[w];
-        const double f = kernel_.gradient_factor(std::sqrt(dx * dx + dy * dy));
-        // Eq. 9 with the wall's own velocity (no diffusive term across walls).
-        drho += ri * wall_vol * ((vxi - wp_.vx[w]) * f * dx + (vyi - wp_.vy[w]) * f * dy);
-      }
+      const double dx = xi - x[j], dy = yi - y[j];  // x_ij
+      const double r2 = dx * dx + dy * dy;
+      const double f = kernel_.gradient_factor(std::sqrt(r2));
+      drho += continuity_pair(vol[j], ri, rho[j], vxi - vx[j], vyi - vy[j], dx, dy, r2, gix, giy,
+                              grx[j], gry[j], dh_c0, f * dx, f * dy);
+    }
+    for (k = cf; k < c; ++k) {
+      const std::size_t w = row[k] - nf;
+      const double dx = xi - wx[w], dy = yi - wy[w];
+      const double f = kernel_.gradient_factor(std::sqrt(dx * dx + dy * dy));
+      // Eq. 9 with the wall's own velocity (no diffusive term across walls).
+      drho += ri * wall_vol * ((vxi - wvx[w]) * f * dx + (vyi - wvy[w]) * f * dy);
     }
     drho_out[i] = drho;
   }
@@ -54,10 +76,12 @@ void FluidSolver::compute_continuity(double dt) {
 
 void FluidSolver::advance_density(const std::vector<double>& rate, double dt) {
   const std::size_t n = fp_.size();
+  vol_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     fp_.rho[i] += dt * rate[i];
     fp_.p[i] = eos_.pressure(fp_.rho[i]);
+    vol_[i] = fp_.mass[i] / fp_.rho[i];  // for the momentum pass (XSPH)
   }
 }
 

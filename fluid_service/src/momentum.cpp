@@ -30,43 +30,79 @@ void FluidSolver::compute_momentum(double dt) {
   coupling::FluidView view;
   if (iface) view = fluid_view();
 
-#pragma omp parallel for schedule(static)
+  const double* vol = vol_.data();  // m_j / rho_j^{n+1}
+  using simd::v2d, simd::bcast, simd::load2;
+  const double* wx = wp_.x.data();
+  const double* wy = wp_.y.data();
+  const double* wrho = wp_.rho.data();
+  const double* wp = wp_.p.data();
+  const double* wvvx = wp_.vvx.data();
+  const double* wvvy = wp_.vvy.data();
+
+#pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t* row = nbr_.row(i);
+    const std::uint32_t cf = nbr_.fluid_count[i];
     const std::uint32_t c = nbr_.count[i];
     const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ri = rho[i], pi = p[i];
     double ax = 0.0, ay = 0.0, sx = 0.0, sy = 0.0;
-    for (std::uint32_t k = 0; k < c; ++k) {
+    const v2d bxi = bcast(xi), byi = bcast(yi), bvxi = bcast(vxi), bvyi = bcast(vyi);
+    const v2d bri = bcast(ri), bpi = bcast(pi);
+    std::uint32_t k = 0;
+    // Two pairs per SSE2 operation, summed in list order: the same bits as one at a time.
+    for (; k + 1 < cf; k += 2) {
+      const std::uint32_t j0 = row[k], j1 = row[k + 1];
+      const v2d dx = bxi - load2(x, j0, j1), dy = byi - load2(y, j0, j1);
+      const v2d r2 = dx * dx + dy * dy;
+      v2d w, f;
+      simd::value_and_gradient_factor(kernel_, simd::sqrt(r2), w, f);
+      const v2d rj = load2(rho, j0, j1);
+      const v2d vijx = bvxi - load2(vx, j0, j1), vijy = bvyi - load2(vy, j0, j1);
+      const v2d s = momentum_pair(bpi, load2(p, j0, j1), bri, rj, vijx * dx + vijy * dy, r2, h,
+                                  alpha_c, h2_001);
+      const v2d ms = load2(m, j0, j1) * s * f;
+      const v2d tax = ms * dx, tay = ms * dy;
+      const v2d xw = xsph_pair(load2(vol, j0, j1), w);
+      const v2d tsx = xw * vijx, tsy = xw * vijy;
+      ax -= tax[0];
+      ay -= tay[0];
+      sx -= tsx[0];
+      sy -= tsy[0];
+      ax -= tax[1];
+      ay -= tay[1];
+      sx -= tsx[1];
+      sy -= tsy[1];
+    }
+    for (; k < cf; ++k) {
       const std::uint32_t j = row[k];
-      if (j < nf) {
-        const double dx = xi - x[j], dy = yi - y[j];  // x_ij
-        const double r2 = dx * dx + dy * dy;
-        double w, f;
-        kernel_.value_and_gradient_factor(std::sqrt(r2), w, f);
-        const double rj = rho[j];
-        const double vijx = vxi - vx[j], vijy = vyi - vy[j];
-        const double s = momentum_pair(pi, p[j], ri, rj, vijx * dx + vijy * dy, r2, h, alpha_c,
-                                       h2_001);
-        const double ms = m[j] * s * f;  // grad_i W_ij = f x_ij
-        ax -= ms * dx;
-        ay -= ms * dy;
-        const double xw = xsph_pair(m[j] / rj, w);
-        sx -= xw * vijx;  // (v_j - v_i) = -v_ij
-        sy -= xw * vijy;
-      } else {
-        const std::size_t wi = j - nf;
-        const double dx = xi - wp_.x[wi], dy = yi - wp_.y[wi];
-        const double r2 = dx * dx + dy * dy;
-        const double f = kernel_.gradient_factor(std::sqrt(r2));
-        const double rw = wp_.rho[wi];
-        // Eq. 10 with the dummy values of Eq. 37; m_w = rho_w dx^2.
-        const double vvx = vxi - wp_.vvx[wi], vvy = vyi - wp_.vvy[wi];
-        const double s = momentum_pair(pi, wp_.p[wi], ri, rw, vvx * dx + vvy * dy, r2, h,
-                                       alpha_c, h2_001);
-        const double ms = rw * wall_vol * s * f;
-        ax -= ms * dx;
-        ay -= ms * dy;
-      }
+      const double dx = xi - x[j], dy = yi - y[j];  // x_ij
+      const double r2 = dx * dx + dy * dy;
+      double w, f;
+      kernel_.value_and_gradient_factor(std::sqrt(r2), w, f);
+      const double rj = rho[j];
+      const double vijx = vxi - vx[j], vijy = vyi - vy[j];
+      const double s = momentum_pair(pi, p[j], ri, rj, vijx * dx + vijy * dy, r2, h, alpha_c,
+                                     h2_001);
+      const double ms = m[j] * s * f;  // grad_i W_ij = f x_ij
+      ax -= ms * dx;
+      ay -= ms * dy;
+      const double xw = xsph_pair(vol[j], w);
+      sx -= xw * vijx;  // (v_j - v_i) = -v_ij
+      sy -= xw * vijy;
+    }
+    for (k = cf; k < c; ++k) {
+      const std::size_t wi = row[k] - nf;
+      const double dx = xi - wx[wi], dy = yi - wy[wi];
+      const double r2 = dx * dx + dy * dy;
+      const double f = kernel_.gradient_factor(std::sqrt(r2));
+      const double rw = wrho[wi];
+      // Eq. 10 with the dummy values of Eq. 37; m_w = rho_w dx^2.
+      const double vvx = vxi - wvvx[wi], vvy = vyi - wvvy[wi];
+      const double s = momentum_pair(pi, wp[wi], ri, rw, vvx * dx + vvy * dy, r2, h, alpha_c,
+                                     h2_001);
+      const double ms = rw * wall_vol * s * f;
+      ax -= ms * dx;
+      ay -= ms * dy;
     }
     if (iface) {
       // Eqs. 18a and 18b / m_f. The ice's continuity term joins rho^{n+1} after the pass.

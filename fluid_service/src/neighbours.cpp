@@ -1,11 +1,20 @@
 // Cell grids over fluid and wall particles, fixed-capacity neighbour lists (gather style:
 // each fluid particle lists its own neighbours), and the periodic cell-order reordering.
 // The renormalised density gradient (density_gradient.hpp) is accumulated in the same pass.
+//
+// Performance (docs/fluid-model.md): the candidates of the 3x3 cell block are filtered without
+// a branch (each candidate is written to the row, the row length advances only for a hit), and
+// the gradient is summed in a second loop over the hits, in the same order as before, so the
+// results are bit-identical to a callback per candidate.
+#include <emmintrin.h>
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 
 #include "floe/fluid/density_gradient.hpp"
+#include "floe/fluid/simd.hpp"
 #include "floe/fluid/solver.hpp"
 
 namespace floe::fluid {
@@ -22,6 +31,66 @@ void FluidSolver::reorder() {
   fp_.permute(perm, scratch_, id_scratch_);
 }
 
+namespace {
+// Appends the points of slots [b, e) within r2max of (px, py) to row[c...] (point index plus
+// offset); returns the new count. Two candidates per SSE2 comparison, and no branch per
+// candidate: each one is written, the count advances only for a hit. A range that could
+// overflow the row goes the clamped way (writes past cap - 1 land on the last slot; the
+// caller reports the overflow).
+inline std::uint32_t filter_range(const std::uint32_t* pt, const double* xs, const double* ys,
+                                  std::uint32_t b, std::uint32_t e, double px, double py,
+                                  double r2max, std::uint32_t offset, std::uint32_t* row,
+                                  std::uint32_t c, std::uint32_t cap) {
+  if (c + (e - b) <= cap) {
+    const __m128d bpx = _mm_set1_pd(px), bpy = _mm_set1_pd(py), br2 = _mm_set1_pd(r2max);
+    std::uint32_t k = b;
+    for (; k + 1 < e; k += 2) {
+      const __m128d dx = _mm_sub_pd(bpx, _mm_loadu_pd(xs + k));
+      const __m128d dy = _mm_sub_pd(bpy, _mm_loadu_pd(ys + k));
+      const __m128d r2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+      const int hit = _mm_movemask_pd(_mm_cmplt_pd(r2, br2));
+      row[c] = pt[k] + offset;
+      c += static_cast<std::uint32_t>(hit & 1);
+      row[c] = pt[k + 1] + offset;
+      c += static_cast<std::uint32_t>(hit >> 1);
+    }
+    if (k < e) {
+      const double dx = px - xs[k], dy = py - ys[k];
+      row[c] = pt[k] + offset;
+      c += static_cast<std::uint32_t>(dx * dx + dy * dy < r2max);
+    }
+    return c;
+  }
+  for (std::uint32_t k = b; k < e; ++k) {
+    const double dx = px - xs[k], dy = py - ys[k];
+    row[c < cap ? c : cap - 1] = pt[k] + offset;
+    c += static_cast<std::uint32_t>(dx * dx + dy * dy < r2max);
+  }
+  return c;
+}
+
+// Appends the grid points within r2max of (px, py), in for_each_near's order, skipping the
+// slot `self_slot` (the particle itself; ~0u: none).
+inline std::uint32_t gather_hits(const sph::CellGrid& g, double px, double py, double r2max,
+                                 std::uint32_t self_slot, std::uint32_t offset,
+                                 std::uint32_t* row, std::uint32_t c, std::uint32_t cap) {
+  std::uint32_t b[3], e[3];
+  const int nr = g.rows_near(px, py, b, e);
+  const std::uint32_t* pt = g.slot_points();
+  const double* xs = g.slot_x();
+  const double* ys = g.slot_y();
+  for (int r = 0; r < nr; ++r) {
+    if (self_slot >= b[r] && self_slot < e[r]) {
+      c = filter_range(pt, xs, ys, b[r], self_slot, px, py, r2max, offset, row, c, cap);
+      c = filter_range(pt, xs, ys, self_slot + 1, e[r], px, py, r2max, offset, row, c, cap);
+    } else {
+      c = filter_range(pt, xs, ys, b[r], e[r], px, py, r2max, offset, row, c, cap);
+    }
+  }
+  return c;
+}
+}  // namespace
+
 void FluidSolver::compute_neighbours() {
   const std::size_t n = fp_.size();
   if (nbr_.capacity == 0) {
@@ -32,35 +101,71 @@ void FluidSolver::compute_neighbours() {
   }
   nbr_.n_fluid = static_cast<std::uint32_t>(n);
   nbr_.count.resize(n);
+  nbr_.fluid_count.resize(n);
   nbr_.index.resize(n * nbr_.capacity);
+  vol_.resize(n);
   const double radius = kernel_.support();
+  const double r2max = radius * radius;
   const std::uint32_t cap = nbr_.capacity;
   const std::uint32_t nf = static_cast<std::uint32_t>(n);
+  const double* x = fp_.x.data();
+  const double* y = fp_.y.data();
+  const double* rho = fp_.rho.data();
+  const double* m = fp_.mass.data();
+  double* vol = vol_.data();
+  slot_of_.resize(n);
+  std::uint32_t* slot = slot_of_.data();  // grid slot of each fluid particle
+  const std::uint32_t* pts = fluid_grid_.slot_points();
   long overflow = -1;
   std::uint64_t pairs = 0;
-#pragma omp parallel for schedule(static) reduction(max : overflow) reduction(+ : pairs)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t* row = nbr_.index.data() + i * cap;
-    std::uint32_t c = 0;
-    bool full = false;
-    const std::uint32_t self = static_cast<std::uint32_t>(i);
-    const double ri = fp_.rho[i];
-    DensityGradient grad;
-    fluid_grid_.for_each_near(fp_.x[i], fp_.y[i], radius,
-                              [&](std::uint32_t j, double dx, double dy, double r2) {
-                                if (j == self) return;
-                                if (c < cap) row[c++] = j; else full = true;
-                                const double f = kernel_.gradient_factor(std::sqrt(r2));
-                                grad.add(dx, dy, f, fp_.mass[j] / fp_.rho[j], fp_.rho[j] - ri);
-                              });
-    grad.finish(fp_.grx[i], fp_.gry[i]);
-    wall_grid_.for_each_near(fp_.x[i], fp_.y[i], radius,
-                             [&](std::uint32_t j, double, double, double) {
-                               if (c < cap) row[c++] = nf + j; else full = true;
-                             });
-    nbr_.count[i] = c;
-    pairs += c;
-    if (full) overflow = std::max(overflow, static_cast<long>(i));
+  using simd::v2d, simd::bcast, simd::load2;
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) vol[i] = m[i] / rho[i];
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) slot[pts[k]] = static_cast<std::uint32_t>(k);
+#pragma omp for schedule(dynamic, 256) reduction(max : overflow) reduction(+ : pairs)
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t* row = nbr_.index.data() + i * cap;
+      const double px = x[i], py = y[i], ri = rho[i];
+      const std::uint32_t cf =
+          gather_hits(fluid_grid_, px, py, r2max, slot[i], 0, row, 0, cap);
+      const std::uint32_t kf = std::min(cf, cap);
+      DensityGradient grad;
+      std::uint32_t k = 0;
+      // Two pairs per SSE2 operation, accumulated in list order (DensityGradient::add).
+      for (; k + 1 < kf; k += 2) {
+        const std::uint32_t j0 = row[k], j1 = row[k + 1];
+        const v2d dx = bcast(px) - load2(x, j0, j1), dy = bcast(py) - load2(y, j0, j1);
+        const v2d f = simd::gradient_factor(kernel_, simd::sqrt(dx * dx + dy * dy));
+        const v2d vl = load2(vol, j0, j1);
+        const v2d s = -f * vl;
+        const v2d txx = s * dx * dx, txy = s * dx * dy, tyy = s * dy * dy;
+        const v2d d = (load2(rho, j0, j1) - bcast(ri)) * vl * f;
+        const v2d tgx = d * dx, tgy = d * dy;
+        for (int l = 0; l < 2; ++l) {
+          grad.mxx += txx[l];
+          grad.mxy += txy[l];
+          grad.myy += tyy[l];
+          grad.gx += tgx[l];
+          grad.gy += tgy[l];
+        }
+      }
+      for (; k < kf; ++k) {
+        const std::uint32_t j = row[k];
+        const double dx = px - x[j], dy = py - y[j];
+        const double f = kernel_.gradient_factor(std::sqrt(dx * dx + dy * dy));
+        grad.add(dx, dy, f, vol[j], rho[j] - ri);
+      }
+      grad.finish(fp_.grx[i], fp_.gry[i]);
+      const std::uint32_t c =
+          gather_hits(wall_grid_, px, py, r2max, 0xffffffffu, nf, row, cf, cap);
+      nbr_.fluid_count[i] = kf;
+      nbr_.count[i] = std::min(c, cap);
+      pairs += c;
+      if (c > cap) overflow = std::max(overflow, static_cast<long>(i));
+    }
   }
   pairs_ = pairs;
   if (overflow >= 0) {

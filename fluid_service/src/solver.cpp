@@ -222,10 +222,12 @@ std::size_t FluidSolver::memory_bytes() const {
   for (const auto* v : {&fp_.x, &fp_.y, &fp_.vx, &fp_.vy, &fp_.rho, &fp_.p, &fp_.mass, &fp_.ax,
                         &fp_.ay, &fp_.drho, &fp_.xsx, &fp_.xsy, &fp_.drho_ice, &fp_.grx, &fp_.gry,
                         &wp_.x, &wp_.y, &wp_.x_rest, &wp_.vx, &wp_.vy, &wp_.ax, &wp_.ay, &wp_.p,
-                        &wp_.rho, &wp_.vvx, &wp_.vvy, &scratch_})
+                        &wp_.rho, &wp_.vvx, &wp_.vvy, &scratch_, &vol_})
     b += v->capacity() * sizeof(double);
   b += id_scratch_.capacity() * sizeof(std::int64_t);
-  b += (nbr_.count.capacity() + nbr_.index.capacity()) * sizeof(std::uint32_t);
+  b += (nbr_.count.capacity() + nbr_.fluid_count.capacity() + nbr_.index.capacity() +
+        slot_of_.capacity()) *
+       sizeof(std::uint32_t);
   // CellGrid keeps per point: cell id, sorted index, x, y, (4 + 4 + 8 + 8 bytes), plus cells.
   b += (fluid_grid_.size() + wall_grid_.size()) * 24;
   return b;

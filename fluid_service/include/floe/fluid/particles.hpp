@@ -35,10 +35,13 @@ struct WallParticles {
 
 // Fixed-capacity neighbour lists of fluid particles (no allocation while stepping).
 // An entry j < n_fluid is a fluid particle, j >= n_fluid the wall particle j - n_fluid.
+// Row i holds its fluid neighbours first (fluid_count[i] of them, in the grid's visiting
+// order), then its wall neighbours (count[i] - fluid_count[i]).
 struct NeighbourLists {
   std::uint32_t capacity = 0;
   std::uint32_t n_fluid = 0;
   std::vector<std::uint32_t> count;
+  std::vector<std::uint32_t> fluid_count;
   std::vector<std::uint32_t> index;
   const std::uint32_t* row(std::size_t i) const { return index.data() + i * capacity; }
 };

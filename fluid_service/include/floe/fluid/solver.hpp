@@ -157,6 +157,10 @@ class FluidSolver {
   sph::CellGrid fluid_grid_, wall_grid_;
   NeighbourLists nbr_;
   std::vector<double> scratch_;
+  // V_j = m_j / rho_j of the current density (rho^n in the gradient and continuity passes,
+  // rho^{n+1} in the momentum pass): one division per particle instead of one per pair.
+  std::vector<double> vol_;
+  std::vector<std::uint32_t> slot_of_;  // fluid grid slot of each particle (neighbour search)
   std::vector<std::int64_t> id_scratch_;
   double time_ = 0.0;
   long step_ = 0;

@@ -23,6 +23,29 @@ class CellGrid {
 
   std::size_t size() const { return sorted_.size(); }
 
+  // The slot ranges [begin[r], end[r]) of the (up to three) cell rows of the 3x3 block around
+  // p, in the order for_each_near visits them; returns the number of ranges. Slot k holds the
+  // point slot_point(k) at (slot_x(k), slot_y(k)). For hot loops that filter by distance
+  // without a callback per candidate.
+  int rows_near(double px, double py, std::uint32_t (&begin)[3], std::uint32_t (&end)[3]) const {
+    if (sorted_.empty()) return 0;
+    const long cx = cell_coord(px, x0_);
+    const long cy = cell_coord(py, y0_);
+    const long ylo = cy > 0 ? cy - 1 : 0, yhi = cy + 1 < ny_ ? cy + 1 : ny_ - 1;
+    const long xlo = cx > 0 ? cx - 1 : 0, xhi = cx + 1 < nx_ ? cx + 1 : nx_ - 1;
+    if (xlo > xhi || ylo > yhi) return 0;
+    int nr = 0;
+    for (long jy = ylo; jy <= yhi; ++jy, ++nr) {
+      const std::size_t row = static_cast<std::size_t>(jy) * static_cast<std::size_t>(nx_);
+      begin[nr] = cell_start_[row + static_cast<std::size_t>(xlo)];
+      end[nr] = cell_start_[row + static_cast<std::size_t>(xhi) + 1];
+    }
+    return nr;
+  }
+  const std::uint32_t* slot_points() const { return sorted_.data(); }
+  const double* slot_x() const { return xs_.data(); }
+  const double* slot_y() const { return ys_.data(); }
+
   // Calls f(j, dx, dy, r2) for every built point j with r2 = |p - x_j|^2 < radius^2,
   // dx = px - x_j, dy = py - y_j. radius must not exceed the cell size.
   template <class F>

@@ -11,6 +11,8 @@ class WendlandC2 {
       : h_(h), inv_h_(1.0 / h), alpha_(7.0 / (4.0 * std::numbers::pi * h * h)) {}
 
   double h() const { return h_; }
+  double inv_h() const { return inv_h_; }
+  double alpha() const { return alpha_; }
   double support() const { return 2.0 * h_; }
 
   // W(r) = 7/(4 pi h^2) (1 - q/2)^4 (2q + 1), q = r/h
