@@ -1,5 +1,5 @@
 // Fluid solver throughput: still tank and dam break at about 20k, 80k and 320k particles, with
-// 1 and 2 OpenMP threads. One iteration = one step (one force evaluation).
+// 1 and 2 OpenMP threads, at h/dx = 2 (default) and 1.385. One iteration = one step (one force evaluation).
 // items_per_second = particle force evaluations per second; pairs_per_second = neighbour pair
 // interactions (fluid-fluid + fluid-wall, per gather side) per second; bytes_per_particle.
 #include <benchmark/benchmark.h>
@@ -66,6 +66,10 @@ void run(benchmark::State& state, bool dam_break, double h_over_dx = 0.0, bool h
 
 void BM_StillTank(benchmark::State& state) { run(state, false); }
 void BM_DamBreak(benchmark::State& state) { run(state, true); }
+// h/dx = 1.385 on the square lattice (quiescent, docs/fluid-model.md), comparable to
+// DualSPHysics' usual 1.414: the setting of the 3.6 M evaluations/s target.
+void BM_StillTank1385(benchmark::State& state) { run(state, false, 1.385); }
+void BM_DamBreak1385(benchmark::State& state) { run(state, true, 1.385); }
 // Smaller kernels (docs/fluid-model.md, lattice stability): range(2) = 1000 h/dx,
 // range(3) = 1 for the triangular start lattice.
 void BM_StillTankKernel(benchmark::State& state) {
@@ -83,6 +87,8 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_StillTank)->Apply(sizes);
 BENCHMARK(BM_DamBreak)->Apply(sizes);
+BENCHMARK(BM_StillTank1385)->Apply(sizes);
+BENCHMARK(BM_DamBreak1385)->Apply(sizes);
 BENCHMARK(BM_StillTankKernel)
     ->Args({80000, 2, 2000, 0})
     ->Args({80000, 2, 1385, 0})

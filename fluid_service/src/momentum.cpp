@@ -2,6 +2,7 @@
 // (Eq. 12), over fluid neighbours and the wall dummies (values of Eq. 37); with ice present
 // the ice dummies add Eqs. 18a and 18b (coupling::Interface). Gather style: each particle sums
 // over its own neighbours, no atomics.
+#include <algorithm>
 #include <cmath>
 
 #include "floe/fluid/pair_terms.hpp"
@@ -39,7 +40,8 @@ void FluidSolver::compute_momentum(double dt) {
   const double* wvvx = wp_.vvx.data();
   const double* wvvy = wp_.vvy.data();
 
-#pragma omp parallel for schedule(dynamic, 256)
+  double a2 = 0.0, v2 = 0.0;  // largest |a|^2 and |v|^2, for Eq. 15 (exact: max is exact)
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : a2, v2)
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t* row = nbr_.row(i);
     const std::uint32_t cf = nbr_.fluid_count[i];
@@ -113,10 +115,14 @@ void FluidSolver::compute_momentum(double dt) {
     }
     fp_.ax[i] = ax;
     fp_.ay[i] = ay + gy;
+    a2 = std::max(a2, fp_.ax[i] * fp_.ax[i] + fp_.ay[i] * fp_.ay[i]);
+    v2 = std::max(v2, vxi * vxi + vyi * vyi);
     fp_.xsx[i] = eps * sx;
     fp_.xsy[i] = eps * sy;
   }
 
+  max_a2_ = a2;
+  max_v2_ = v2;
   if (iface) {
     interface_->forces_on_ice(view, ice_fx_, ice_fy_);  // Eq. 19
     interface_->fluid_points_near_ice(view, 1.5 * cfg_.dx + kernel_.support(), near_x_,

@@ -21,7 +21,12 @@ namespace floe::fluid {
 
 void FluidSolver::build_grids() {
   fluid_grid_.build(fp_.x, fp_.y);
-  wall_grid_.build(wp_.x, wp_.y);
+  // The walls move only with the piston (set_piston): the same positions give the same grid.
+  if (!wall_grid_built_ || !(piston_.x == wall_grid_piston_x_)) {
+    wall_grid_.build(wp_.x, wp_.y);
+    wall_grid_built_ = true;
+    wall_grid_piston_x_ = piston_.x;
+  }
 }
 
 void FluidSolver::reorder() {

@@ -13,7 +13,7 @@
 
 namespace floe::fluid {
 
-double eq15_time_step(const FluidParticles& fp, double h, double sound_speed, double cfl);
+double eq15_time_step(double a2, double v2, double h, double sound_speed, double cfl);
 
 namespace {
 double now() {
@@ -54,7 +54,7 @@ void FluidSolver::evaluate(double dt) {
   compute_momentum(dt);
   const double t4 = now();
   timers_.forces += t4 - t3;
-  dt_bound_ = eq15_time_step(fp_, kernel_.h(), eos_.sound_speed(), cfg_.cfl);
+  dt_bound_ = eq15_time_step(max_a2_, max_v2_, kernel_.h(), eos_.sound_speed(), cfg_.cfl);
 }
 
 void FluidSolver::refresh_forces() {
@@ -71,12 +71,16 @@ void FluidSolver::step(double dt) {
   const double half = 0.5 * dt;
   FluidParticles& f = fp_;
   // Kick with a^n and drift; the evaluation sees v^{n+1/2}.
-#pragma omp parallel for schedule(static)
+  // The failure check (check_state) is folded into the kick loops: check_state() runs, and
+  // throws, only if a loop found a bad particle.
+  bool bad = false;
+#pragma omp parallel for schedule(static) reduction(|| : bad)
   for (std::size_t i = 0; i < n; ++i) {
     f.vx[i] += half * f.ax[i];
     f.vy[i] += half * f.ay[i];
     f.x[i] += dt * (f.vx[i] + f.xsx[i]);
     f.y[i] += dt * (f.vy[i] + f.xsy[i]);
+    bad = bad || particle_bad(i);
   }
   time_ += dt;
   ++step_;
@@ -85,7 +89,7 @@ void FluidSolver::step(double dt) {
   const double t1 = now();
   timers_.integrate += t1 - t0;
   // Check before the evaluation, so a NaN is reported by id rather than by the grid.
-  check_state();
+  if (bad) check_state();
   evaluate(dt);
   const double t2 = now();
   // Second kick with a^{n+1}; optional settling damping and sponge.
@@ -97,7 +101,9 @@ void FluidSolver::step(double dt) {
            (1.0 + std::cos(std::numbers::pi * time_ / settle));
   }
   const double s = 1.0 / (1.0 + damp * dt);
-#pragma omp parallel for schedule(static)
+  const bool sponge = cfg_.sponge.length > 0.0;
+  bad = false;
+#pragma omp parallel for schedule(static) reduction(|| : bad)
   for (std::size_t i = 0; i < n; ++i) {
     f.vx[i] += half * f.ax[i];
     f.vy[i] += half * f.ay[i];
@@ -105,11 +111,23 @@ void FluidSolver::step(double dt) {
       f.vx[i] *= s;
       f.vy[i] *= s;
     }
+    bad = bad || particle_bad(i);
   }
-  apply_sponge(dt);
-  check_state();
+  if (sponge) {
+    apply_sponge(dt);
+    check_state();
+  } else if (bad) {
+    check_state();
+  }
   if (!cfg_.probes.empty()) probe_history_.push_back({time_, probe_elevations()});
   timers_.integrate += now() - t2;
+}
+
+bool FluidSolver::particle_bad(std::size_t i) const {
+  const double x = fp_.x[i], y = fp_.y[i];
+  const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(fp_.vx[i]) &&
+                      std::isfinite(fp_.vy[i]) && std::isfinite(fp_.rho[i]);
+  return !finite || x < x_min_ || x > x_max_ || y < y_min_ || y > y_max_;
 }
 
 void FluidSolver::check_state() const {

@@ -8,14 +8,9 @@
 
 namespace floe::fluid {
 
-double eq15_time_step(const FluidParticles& fp, double h, double sound_speed, double cfl) {
-  double a2 = 0.0, v2 = 0.0;
-  const std::size_t n = fp.size();
-#pragma omp parallel for schedule(static) reduction(max : a2, v2)
-  for (std::size_t i = 0; i < n; ++i) {
-    a2 = std::max(a2, fp.ax[i] * fp.ax[i] + fp.ay[i] * fp.ay[i]);
-    v2 = std::max(v2, fp.vx[i] * fp.vx[i] + fp.vy[i] * fp.vy[i]);
-  }
+// From the largest |a|^2 and |v|^2 over the fluid particles (the momentum pass reduces them
+// while it writes a).
+double eq15_time_step(double a2, double v2, double h, double sound_speed, double cfl) {
   const double a_max = std::sqrt(a2), v_max = std::sqrt(v2);
   const double by_a = a_max > 0.0 ? std::sqrt(h / a_max) : std::numeric_limits<double>::infinity();
   return cfl * std::min(by_a, h / (sound_speed + v_max));

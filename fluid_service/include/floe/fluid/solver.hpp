@@ -160,7 +160,11 @@ class FluidSolver {
   // V_j = m_j / rho_j of the current density (rho^n in the gradient and continuity passes,
   // rho^{n+1} in the momentum pass): one division per particle instead of one per pair.
   std::vector<double> vol_;
-  std::vector<std::uint32_t> slot_of_;  // fluid grid slot of each particle (neighbour search)
+  std::vector<std::uint32_t> slot_of_;
+  double max_a2_ = 0.0, max_v2_ = 0.0;  // from the latest momentum pass (Eq. 15)
+  bool wall_grid_built_ = false;         // wall grid is rebuilt only when the piston moved
+  double wall_grid_piston_x_ = 0.0;
+  bool particle_bad(std::size_t i) const;  // non-finite or outside the domain  // fluid grid slot of each particle (neighbour search)
   std::vector<std::int64_t> id_scratch_;
   double time_ = 0.0;
   long step_ = 0;
