@@ -347,19 +347,28 @@ void IceSolver::substep(double dt) {
 
 void IceSolver::check_state() const {
   const double rho0 = cfg_.material.density;
+  // Total-Lagrangian density is rho_I / J: a cracking particle's bonds may stretch by up to
+  // 1.0 dx (Eq. 40) before they break, so J reaches (1 + 1)^2 = 4 legitimately there.
+  const bool total = cfg_.formulation == IceFormulation::total_lagrangian;
+  const double rho_min = total ? 0.2 * rho0 : 0.5 * rho0;
+  const double rho_max = 2.0 * rho0;
   for (std::size_t i = 0; i < size(); ++i) {
     const char* what = nullptr;
     if (!std::isfinite(x_[i]) || !std::isfinite(y_[i])) what = "non-finite position";
     else if (!std::isfinite(vx_[i]) || !std::isfinite(vy_[i])) what = "non-finite velocity";
     else if (!std::isfinite(sxx_[i] + syy_[i] + sxy_[i] + szz_[i])) what = "non-finite stress";
-    else if (!(rho_[i] > 0.5 * rho0 && rho_[i] < 2.0 * rho0)) what = "density outside (0.5, 2) rho_I";
+    else if (!(rho_[i] > rho_min && rho_[i] < rho_max))
+      what = total ? "density outside (0.2, 2) rho_I" : "density outside (0.5, 2) rho_I";
     else if (vx_[i] * vx_[i] + vy_[i] * vy_[i] > sound_speed_ * sound_speed_)
       what = "speed above the ice sound speed q_I (runaway)";
     if (what) {
       std::ostringstream os;
       os << "ice particle " << id_[i] << " at (" << x_[i] << ", " << y_[i] << "): " << what
          << " at t = " << time_ << " s, sub-step " << steps_
-         << "; try a smaller dt, a finer dx or check the applied forces";
+         << "; try a smaller dt, a finer dx or check the applied forces"
+         << (total ? " (total_lagrangian: a torn, crushed neighbourhood ends like this; "
+                     "ice.formulation: updated_lagrangian is the robust choice there)"
+                   : "");
       throw NumericalFailure(os.str(), id_[i]);
     }
   }
