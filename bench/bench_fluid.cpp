@@ -1,11 +1,13 @@
 // Fluid solver throughput: still tank and dam break at about 20k, 80k and 320k particles, with
 // 1 and 2 OpenMP threads, at h/dx = 2 (default) and 1.385. One iteration = one step (one force evaluation).
 // items_per_second = particle force evaluations per second; pairs_per_second = neighbour pair
-// interactions (fluid-fluid + fluid-wall, per gather side) per second; bytes_per_particle.
+// interactions (fluid-fluid + fluid-wall, per gather side) per second; bytes_per_particle;
+// evals_per_cpu_s = evaluations per process CPU second (all threads).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
+#include <ctime>
 
 #include "floe/fluid/solver.hpp"
 
@@ -45,14 +47,23 @@ void run(benchmark::State& state, bool dam_break, double h_over_dx = 0.0, bool h
   FluidSolver s(cfg);
   for (int k = 0; k < 5; ++k) s.step(s.dt_bound());  // warm up (first reorder, caches)
   std::uint64_t pairs = 0;
+  timespec c0{}, c1{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
   for (auto _ : state) {
     s.step(s.dt_bound());
     pairs += s.pair_count();
   }
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+  const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * s.particle_count()));
   state.counters["pairs_per_second"] =
       benchmark::Counter(static_cast<double>(pairs), benchmark::Counter::kIsRate);
   state.counters["particles"] = static_cast<double>(s.particle_count());
+  // Evaluations per second of CPU time summed over all threads: on a shared machine the
+  // per-thread cost, whatever share of the cores the run got (run with
+  // OMP_WAIT_POLICY=passive, or spinning at the barriers counts as work).
+  state.counters["evals_per_cpu_s"] =
+      static_cast<double>(state.iterations()) * static_cast<double>(s.particle_count()) / cpu;
   state.counters["bytes_per_particle"] =
       static_cast<double>(s.memory_bytes()) / static_cast<double>(s.particle_count());
   const auto& t = s.timers();

@@ -127,9 +127,10 @@ void FluidSolver::compute_neighbours() {
 #pragma omp parallel
   {
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) vol[i] = m[i] / rho[i];
-#pragma omp for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) slot[pts[k]] = static_cast<std::uint32_t>(k);
+    for (std::size_t i = 0; i < n; ++i) {
+      vol[i] = m[i] / rho[i];
+      slot[pts[i]] = static_cast<std::uint32_t>(i);  // pts: grid slot -> particle
+    }
 #pragma omp for schedule(dynamic, 256) reduction(max : overflow) reduction(+ : pairs)
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t* row = nbr_.index.data() + i * cap;

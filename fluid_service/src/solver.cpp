@@ -62,6 +62,13 @@ void FluidSolver::refresh_forces() {
   evaluate(0.0);
 }
 
+inline bool FluidSolver::particle_bad(std::size_t i) const {
+  const double x = fp_.x[i], y = fp_.y[i];
+  const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(fp_.vx[i]) &&
+                      std::isfinite(fp_.vy[i]) && std::isfinite(fp_.rho[i]);
+  return !finite || x < x_min_ || x > x_max_ || y < y_min_ || y > y_max_;
+}
+
 void FluidSolver::step(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw std::invalid_argument("FluidSolver::step: time step must be positive and finite, got " +
@@ -121,13 +128,6 @@ void FluidSolver::step(double dt) {
   }
   if (!cfg_.probes.empty()) probe_history_.push_back({time_, probe_elevations()});
   timers_.integrate += now() - t2;
-}
-
-bool FluidSolver::particle_bad(std::size_t i) const {
-  const double x = fp_.x[i], y = fp_.y[i];
-  const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(fp_.vx[i]) &&
-                      std::isfinite(fp_.vy[i]) && std::isfinite(fp_.rho[i]);
-  return !finite || x < x_min_ || x > x_max_ || y < y_min_ || y > y_max_;
 }
 
 void FluidSolver::check_state() const {

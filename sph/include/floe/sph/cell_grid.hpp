@@ -83,7 +83,7 @@ class CellGrid {
   std::vector<std::uint32_t> cell_start_; // nx*ny + 1 prefix sums
   std::vector<std::uint32_t> sorted_;     // point indices in cell order
   std::vector<double> xs_, ys_;           // coordinates in cell order, for locality
-  std::vector<std::uint32_t> next_;       // scatter cursors, kept to avoid reallocation
+  std::vector<std::uint32_t> block_count_;  // per-block counts, then scatter cursors
 };
 
 // Applies a permutation in place: v_new[k] = v_old[perm[k]]. scratch is reused storage.
