@@ -30,11 +30,6 @@ fluid:
     length: 6 D
   probes: [10 D, 29 D]
 ice:
-  # The paper's updated-Lagrangian form (Eqs. 8, 11, 13). The total-Lagrangian default is the
-  # validated one for elastic bending (docs/ice-model.md), but it is not yet robust where the
-  # wave tears the crushed up-wave corner apart: that neighbourhood's motion is not affine, and
-  # its deformation gradient collapses (J < 0.1 at t = 1.93 s in this case).
-  formulation: updated_lagrangian
   model: elastoplastic
   material:
     youngs_modulus: 138.65 MPa

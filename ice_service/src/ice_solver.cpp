@@ -366,9 +366,7 @@ void IceSolver::check_state() const {
       os << "ice particle " << id_[i] << " at (" << x_[i] << ", " << y_[i] << "): " << what
          << " at t = " << time_ << " s, sub-step " << steps_
          << "; try a smaller dt, a finer dx or check the applied forces"
-         << (total ? " (total_lagrangian: a torn, crushed neighbourhood ends like this; "
-                     "ice.formulation: updated_lagrangian is the robust choice there)"
-                   : "");
+         << (total ? " (or, for crushing, a lower ice.numerics.fracture_plastic_strain)" : "");
       throw NumericalFailure(os.str(), id_[i]);
     }
   }

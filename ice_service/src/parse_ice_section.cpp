@@ -98,6 +98,11 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
     if (n->has("reference_fit") && !total)
       n->fail("reference_fit", "applies to ice.formulation: total_lagrangian only; expected it "
                                "unset with updated_lagrangian");
+    if (n->has("fracture_plastic_strain") && !total)
+      n->fail("fracture_plastic_strain", "applies to ice.formulation: total_lagrangian only; "
+                                         "expected it unset with updated_lagrangian");
+    cfg.fracture_plastic_strain =
+        n->positive("fracture_plastic_strain", cfg.fracture_plastic_strain);
     cfg.reference_fit = n->choice("reference_fit", {"quadratic", "linear"}, "quadratic") == "linear"
                             ? ReferenceFit::linear
                             : ReferenceFit::quadratic;

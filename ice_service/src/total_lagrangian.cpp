@@ -5,6 +5,7 @@
 #include "floe/ice/artificial_viscosity.hpp"
 #include "floe/ice/constitutive.hpp"
 #include "floe/ice/ice_solver.hpp"
+#include "floe/ice/sfdi.hpp"
 
 namespace floe::ice {
 
@@ -31,15 +32,40 @@ Mat2 IceSolver::reference_gradient(std::size_t i, std::span<const double> ux,
   return s;
 }
 
+// Fractured material (accumulated plastic strain at the paper's breakup value, Section 5.1.2)
+// has lost its reference: a crushed, torn neighbourhood does not move affinely and its F
+// collapses. Such a particle switches, for good, to the paper's updated form: Eq. 13 on the
+// current positions, Eq. 8 for its density, Eq. 11's pair term for its stress. Each
+// particle's stress acts on its pairs by one rule or the other, both equal and opposite, so
+// momentum stays exact.
+bool IceSolver::fractured(std::size_t i) const {
+  return eps_p_[i] >= cfg_.fracture_plastic_strain;
+}
+
 // At the mid-step state: L = dF/dt F^-1 with the velocity that moves the particles (v + XSPH),
-// then the stress update of Appendix A over dt. The density follows from J in the force pass.
+// then the stress update of Appendix A over dt. The density follows from J in the force pass
+// (Eq. 8 for fractured particles).
 void IceSolver::update_stress_total_lagrangian(double dt) {
   const std::size_t n = size();
   const bool plastic = cfg_.model == IceModel::elastoplastic;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     VelocityGradient L;
-    if (reference_.spans_plane(i)) {
+    drho_[i] = 0.0;
+    if (fractured(i)) {
+      SfdiGradient grad;
+      double drho = 0.0;
+      for (std::uint32_t j : bonds_.neighbours(i)) {
+        const double dx = x_[j] - x_[i], dy = y_[j] - y_[i];  // x_ji
+        const double r2 = dx * dx + dy * dy;
+        const double r = std::sqrt(r2);
+        const double dvx = vx_[j] - vx_[i], dvy = vy_[j] - vy_[i];
+        grad.add(dx, dy, dvx, dvy, kernel_.value(r) / r2);  // Eq. 13
+        drho += mass_[j] / rho_[j] * (dvx * dx + dvy * dy) * kernel_.gradient_factor(r);  // Eq. 8
+      }
+      drho_[i] = rho_[i] * drho;
+      L = grad.solve();
+    } else if (reference_.spans_plane(i)) {
       const Mat2 F = reference_gradient(i, x_, y_, {}, {});
       const Mat2 Fdot = reference_gradient(i, vx_, vy_, xsph_x_, xsph_y_);
       const Mat2 l = Fdot * inverse(F, 1e-12);
@@ -56,6 +82,8 @@ void IceSolver::update_stress_total_lagrangian(double dt) {
     sxy_[i] = s.xy;
     szz_[i] = s.zz;
   }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) rho_[i] += dt * drho_[i];  // zero for intact particles
 }
 
 // At x^{n+1}: F, rho = rho_I / J, A_i = V0 J sigma F^-T, then
@@ -67,7 +95,13 @@ void IceSolver::compute_accelerations_total_lagrangian() {
   for (std::size_t i = 0; i < n; ++i) {
     const double v0 = mass_[i] / rho0;
     Mat2 F = kIdentity, A;
-    if (reference_.spans_plane(i)) {
+    const double ir2 = 1.0 / (rho_[i] * rho_[i]);
+    qxx_[i] = sxx_[i] * ir2;  // sigma / rho^2 of Eq. 11, used where i is fractured
+    qyy_[i] = syy_[i] * ir2;
+    qxy_[i] = sxy_[i] * ir2;
+    if (fractured(i)) {
+      // density from Eq. 8 (stress pass); no deformation gradient
+    } else if (reference_.spans_plane(i)) {
       F = reference_gradient(i, x_, y_, {}, {});
       const double J = det(F);
       if (J > 0.0) {
@@ -93,19 +127,35 @@ void IceSolver::compute_accelerations_total_lagrangian() {
     const std::span<const double> gxi = reference_.gx(i), gyi = reference_.gy(i);
     const std::span<const std::uint32_t> rev = reference_.reverse(i);
     const double v0i = mass_[i] / rho0;
+    const bool fi = fractured(i);
     double fx = 0.0, fy = 0.0, ax = 0.0, ay = 0.0;
     std::size_t k = 0;
     for (std::uint32_t j : bonds_.neighbours(i)) {
-      const double gx = gxi[k], gy = gyi[k];  // g_ij
-      const double hx = reference_.gx(j)[rev[k]], hy = reference_.gy(j)[rev[k]];  // g_ji
-      ++k;
-      fx += pxx_[i] * gx + pxy_[i] * gy - pxx_[j] * hx - pxy_[j] * hy;
-      fy += pyx_[i] * gx + pyy_[i] * gy - pyx_[j] * hx - pyy_[j] * hy;
+      const bool fj = fractured(j);
       const double X = x0_[j] - x0_[i], Y = y0_[j] - y0_[i];  // X_ji
       const double dx = x_[j] - x_[i], dy = y_[j] - y_[i];  // x_ji
       const double r2 = dx * dx + dy * dy;
       const double r = std::sqrt(r2);
-      if (khg > 0.0) {
+      const double fg = kernel_.gradient_factor(r);
+      const double mm = mass_[i] * mass_[j];
+      const double wx = -fg * dx, wy = -fg * dy;  // grad_i W_ij
+      if (!fi) {  // A_i g_ij
+        fx += pxx_[i] * gxi[k] + pxy_[i] * gyi[k];
+        fy += pyx_[i] * gxi[k] + pyy_[i] * gyi[k];
+      } else {  // m_i m_j sigma_i / rho_i^2 grad_i W_ij (Eq. 11)
+        fx += mm * (qxx_[i] * wx + qxy_[i] * wy);
+        fy += mm * (qxy_[i] * wx + qyy_[i] * wy);
+      }
+      if (!fj) {  // - A_j g_ji
+        const double hx = reference_.gx(j)[rev[k]], hy = reference_.gy(j)[rev[k]];
+        fx -= pxx_[j] * hx + pxy_[j] * hy;
+        fy -= pyx_[j] * hx + pyy_[j] * hy;
+      } else {  // m_i m_j sigma_j / rho_j^2 grad_i W_ij (Eq. 11)
+        fx += mm * (qxx_[j] * wx + qxy_[j] * wy);
+        fy += mm * (qxy_[j] * wx + qyy_[j] * wy);
+      }
+      ++k;
+      if (khg > 0.0 && !fi && !fj) {
         // The stretch of the pair beyond what the two linear maps F_i, F_j predict, as a
         // central spring (Ganzenmueller 2015): it stiffens only the zero-energy modes.
         const double ex = 2.0 * dx - (fxx_[i] + fxx_[j]) * X - (fxy_[i] + fxy_[j]) * Y;
@@ -117,7 +167,6 @@ void IceSolver::compute_accelerations_total_lagrangian() {
         fy += f * dy;
       }
       // Monaghan viscosity of Eq. 11 on the current pair (x_ij = -x_ji).
-      const double fg = kernel_.gradient_factor(r);
       if (fg == 0.0) continue;
       const double pi = artificial_viscosity(vx_[i] - vx_[j], vy_[i] - vy_[j], -dx, -dy, r2,
                                              0.5 * (rho_[i] + rho_[j]), h_, sound_speed_, alpha,

@@ -73,6 +73,9 @@ struct IceConfig {
   double viscosity_beta = 0.0;
   double hourglass_alpha = 0.0;  // updated: viscosity on the non-linear part of v_ij (not in the paper)
   double hourglass_stiffness = 0.0;  // total: spring on the non-linear part of x_ji, in units of E
+  // total: accumulated plastic strain from which a particle counts as fractured (the paper's
+  // breakup value, Section 5.1.2) and moves, for good, to the updated form
+  double fracture_plastic_strain = 0.1;
   double artificial_stress = 0.1;   // eps of Gray et al. (0.3 there: unstable here, see docs)
   int artificial_stress_exponent = 4;  // n of f_ij^n
   double xsph = 0.1;           // eps-bar of Eq. 12

@@ -140,6 +140,7 @@ class IceSolver {
   void compute_accelerations();  // dispatches on cfg_.formulation
   void compute_accelerations_updated();  // Eq. 11
   void update_stress_total_lagrangian(double dt);
+  bool fractured(std::size_t i) const;  // total_lagrangian: switched to the updated form
   void compute_accelerations_total_lagrangian();
   Mat2 reference_gradient(std::size_t i, std::span<const double> ux, std::span<const double> uy,
                           std::span<const double> cx, std::span<const double> cy) const;
