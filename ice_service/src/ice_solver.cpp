@@ -215,36 +215,45 @@ void IceSolver::compute_xsph() {
   }
 }
 
-// At the mid-step state: velocity gradient by SFDI (Eq. 13), continuity (Eq. 8), then the
-// stress update of Appendix A over dt and the density update.
+// On the current positions: the velocity gradient by SFDI (Eq. 13) and the density rate of
+// continuity (Eq. 8) of particle i.
+VelocityGradient IceSolver::current_velocity_gradient(std::size_t i, double& drho_dt) const {
+  SfdiGradient grad;
+  double drho = 0.0;
+  for (std::uint32_t j : bonds_.neighbours(i)) {
+    const double dx = x_[j] - x_[i], dy = y_[j] - y_[i];  // x_ji
+    const double r2 = dx * dx + dy * dy;
+    const double r = std::sqrt(r2);
+    const double dvx = vx_[j] - vx_[i], dvy = vy_[j] - vy_[i];  // v_ji
+    grad.add(dx, dy, dvx, dvy, kernel_.value(r) / r2);
+    // Eq. 8: rho_i sum_j V_j v_ij . grad_i W_ij, with v_ij . x_ij = v_ji . x_ji.
+    drho += mass_[j] / rho_[j] * (dvx * dx + dvy * dy) * kernel_.gradient_factor(r);
+  }
+  drho_dt = rho_[i] * drho;
+  return grad.solve();
+}
+
+// Appendix A over dt with the velocity gradient L; L is kept for the diagnostics.
+void IceSolver::update_particle_stress(std::size_t i, const VelocityGradient& L, double dt) {
+  lxx_[i] = L.xx;
+  lxy_[i] = L.xy;
+  lyx_[i] = L.yx;
+  lyy_[i] = L.yy;
+  Stress s{sxx_[i], syy_[i], sxy_[i], szz_[i]};
+  update_stress(s, eps_p_[i], L, dt, dp_, cfg_.model == IceModel::elastoplastic);
+  sxx_[i] = s.xx;
+  syy_[i] = s.yy;
+  sxy_[i] = s.xy;
+  szz_[i] = s.zz;
+}
+
+// At the mid-step state: Eq. 13 and Eq. 8, the stress update and the density update.
 void IceSolver::update_density_and_stress(double dt) {
   const std::size_t n = size();
-  const bool plastic = cfg_.model == IceModel::elastoplastic;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    SfdiGradient grad;
-    double drho = 0.0;
-    for (std::uint32_t j : bonds_.neighbours(i)) {
-      const double dx = x_[j] - x_[i], dy = y_[j] - y_[i];  // x_ji
-      const double r2 = dx * dx + dy * dy;
-      const double r = std::sqrt(r2);
-      const double dvx = vx_[j] - vx_[i], dvy = vy_[j] - vy_[i];  // v_ji
-      grad.add(dx, dy, dvx, dvy, kernel_.value(r) / r2);
-      // Eq. 8: rho_i sum_j V_j v_ij . grad_i W_ij, with v_ij . x_ij = v_ji . x_ji.
-      drho += mass_[j] / rho_[j] * (dvx * dx + dvy * dy) * kernel_.gradient_factor(r);
-    }
-    drho_[i] = rho_[i] * drho;
-    Stress s{sxx_[i], syy_[i], sxy_[i], szz_[i]};
-    const VelocityGradient L = grad.solve();
-    lxx_[i] = L.xx;
-    lxy_[i] = L.xy;
-    lyx_[i] = L.yx;
-    lyy_[i] = L.yy;
-    update_stress(s, eps_p_[i], L, dt, dp_, plastic);
-    sxx_[i] = s.xx;
-    syy_[i] = s.yy;
-    sxy_[i] = s.xy;
-    szz_[i] = s.zz;
+    const VelocityGradient L = current_velocity_gradient(i, drho_[i]);
+    update_particle_stress(i, L, dt);
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {

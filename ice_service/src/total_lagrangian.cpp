@@ -3,9 +3,7 @@
 #include <cmath>
 
 #include "floe/ice/artificial_viscosity.hpp"
-#include "floe/ice/constitutive.hpp"
 #include "floe/ice/ice_solver.hpp"
-#include "floe/ice/sfdi.hpp"
 
 namespace floe::ice {
 
@@ -47,40 +45,19 @@ bool IceSolver::fractured(std::size_t i) const {
 // (Eq. 8 for fractured particles).
 void IceSolver::update_stress_total_lagrangian(double dt) {
   const std::size_t n = size();
-  const bool plastic = cfg_.model == IceModel::elastoplastic;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     VelocityGradient L;
     drho_[i] = 0.0;
     if (fractured(i)) {
-      SfdiGradient grad;
-      double drho = 0.0;
-      for (std::uint32_t j : bonds_.neighbours(i)) {
-        const double dx = x_[j] - x_[i], dy = y_[j] - y_[i];  // x_ji
-        const double r2 = dx * dx + dy * dy;
-        const double r = std::sqrt(r2);
-        const double dvx = vx_[j] - vx_[i], dvy = vy_[j] - vy_[i];
-        grad.add(dx, dy, dvx, dvy, kernel_.value(r) / r2);  // Eq. 13
-        drho += mass_[j] / rho_[j] * (dvx * dx + dvy * dy) * kernel_.gradient_factor(r);  // Eq. 8
-      }
-      drho_[i] = rho_[i] * drho;
-      L = grad.solve();
+      L = current_velocity_gradient(i, drho_[i]);
     } else if (reference_.spans_plane(i)) {
       const Mat2 F = reference_gradient(i, x_, y_, {}, {});
       const Mat2 Fdot = reference_gradient(i, vx_, vy_, xsph_x_, xsph_y_);
       const Mat2 l = Fdot * inverse(F, 1e-12);
       L = {l.xx, l.xy, l.yx, l.yy};
     }
-    lxx_[i] = L.xx;
-    lxy_[i] = L.xy;
-    lyx_[i] = L.yx;
-    lyy_[i] = L.yy;
-    Stress s{sxx_[i], syy_[i], sxy_[i], szz_[i]};
-    update_stress(s, eps_p_[i], L, dt, dp_, plastic);
-    sxx_[i] = s.xx;
-    syy_[i] = s.yy;
-    sxy_[i] = s.xy;
-    szz_[i] = s.zz;
+    update_particle_stress(i, L, dt);
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) rho_[i] += dt * drho_[i];  // zero for intact particles

@@ -137,6 +137,8 @@ class IceSolver {
   void kick(double half_dt, bool record_acceleration);
   void compute_xsph();
   void update_density_and_stress(double dt);
+  VelocityGradient current_velocity_gradient(std::size_t i, double& drho_dt) const;  // Eqs. 13, 8
+  void update_particle_stress(std::size_t i, const VelocityGradient& L, double dt);  // App. A
   void compute_accelerations();  // dispatches on cfg_.formulation
   void compute_accelerations_updated();  // Eq. 11
   void update_stress_total_lagrangian(double dt);
