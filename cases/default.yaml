@@ -11,7 +11,7 @@ run:
   depth: 0.2                # m, D (nondimensional outputs)
 fluid:
   dx: 0.01                  # m, D / 20
-  h_over_dx: 1.3
+  h_over_dx: 2.0             # the square start lattice is stable under pressure near 2.0 (docs/fluid-model.md)
   delta: 0.1                # delta-SPH (Eq. 9)
   alpha: 0.02               # artificial viscosity (Eq. 10)
   tank:

@@ -11,7 +11,9 @@ run:
   checkpoint_every: 5000    # macro steps
 fluid:
   dx: 0.0125 D              # the paper's converged resolution (Section 5.1.1, N = 385,200)
-  h_over_dx: 1.3            # chosen: the paper does not state h/dx; 1.3 is common with Wendland C2
+  h_over_dx: 2.0            # chosen (the paper does not state h/dx): the square start lattice is
+                            # stable under pressure with Wendland C2 only near 1.38-1.40 and 1.97-2.01,
+                            # and the piston waves validate at 2.0 (docs/fluid-model.md)
   delta: 0.01               # delta-SPH coefficient, the paper's value (Section 3)
   alpha: 0.02               # chosen: Monaghan viscosity for water waves (paper silent)
   tank:
