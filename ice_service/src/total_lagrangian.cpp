@@ -54,8 +54,7 @@ void IceSolver::update_stress_total_lagrangian(double dt) {
     } else if (reference_.spans_plane(i)) {
       const Mat2 F = reference_gradient(i, x_, y_, {}, {});
       const Mat2 Fdot = reference_gradient(i, vx_, vy_, xsph_x_, xsph_y_);
-      const Mat2 l = Fdot * inverse(F, 1e-12);
-      L = {l.xx, l.xy, l.yx, l.yy};
+      L = Fdot * inverse(F, 1e-12);
     }
     update_particle_stress(i, L, dt);
   }

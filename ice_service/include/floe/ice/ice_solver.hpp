@@ -11,11 +11,11 @@
 //   rho^{n+1}, sigma^{n+1} (Jaumann + Drucker-Prager, Appendix A)
 //   x^{n+1} = x^{n+1/2} + dt/2 (v^{n+1/2} + XSPH)
 //   a^{n+1} from sigma^{n+1} at x^{n+1} (Eq. 11) + g + F_ext / m
+//   v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
+//   separation test (Eq. 40) and pieces.
 // That is the paper's updated-Lagrangian form (formulation: updated_lagrangian). The default,
 // total_lagrangian, takes L and the stress force on the initial bond geometry instead and the
 // density from J (reference_configuration.hpp, docs/ice-model.md "Formulation").
-//   v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
-//   separation test (Eq. 40) and pieces.
 #include <cstdint>
 #include <iosfwd>
 #include <span>
@@ -174,7 +174,7 @@ class IceSolver {
   std::vector<double> xsph_x_, xsph_y_, drho_;
   std::vector<double> lxx_, lxy_, lyx_, lyy_;  // velocity gradient of the last stress update
   std::vector<double> qxx_, qyy_, qxy_, rxx_, ryy_, rxy_;
-  // total-Lagrangian: F at the last force evaluation and A_i = V0 P M^-1
+  // total-Lagrangian: F at the last force evaluation and A_i = V0 P
   ReferenceConfiguration reference_;
   std::vector<double> fxx_, fxy_, fyx_, fyy_, pxx_, pxy_, pyx_, pyy_;
   // bonds, fracture

@@ -16,32 +16,15 @@
 // equal and opposite per pair (linear momentum), and sum_j V0 P_i g_ij x_ji^T = V0 J sigma is
 // symmetric (angular momentum). Forces live on the reference neighbourhood, so the tensile
 // instability of the updated form does not arise and no artificial stress is needed.
-#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "floe/ice/bonds.hpp"
+#include "floe/ice/stress.hpp"
 #include "floe/sph/kernel.hpp"
 
 namespace floe::ice {
-
-// Row-major 2x2 matrix; (xx, xy) is the first row.
-struct Mat2 {
-  double xx = 0.0, xy = 0.0, yx = 0.0, yy = 0.0;
-};
-
-inline Mat2 operator*(const Mat2& a, const Mat2& b) {
-  return {a.xx * b.xx + a.xy * b.yx, a.xx * b.xy + a.xy * b.yy,
-          a.yx * b.xx + a.yy * b.yx, a.yx * b.xy + a.yy * b.yy};
-}
-inline double det(const Mat2& a) { return a.xx * a.yy - a.xy * a.yx; }
-// Inverse, or the zero matrix when |det| is below `tiny` (the caller decides what that means).
-inline Mat2 inverse(const Mat2& a, double tiny) {
-  const double d = det(a);
-  if (!(std::abs(d) > tiny)) return {};
-  return {a.yy / d, -a.xy / d, -a.yx / d, a.xx / d};
-}
 
 enum class ReferenceFit { quadratic, linear };
 
