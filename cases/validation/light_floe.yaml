@@ -10,7 +10,11 @@ run:
   output_interval: 0.1
   depth: 0.2                # m, D
 fluid:
-  dx: 0.01                  # m
+  dx: 0.004                 # m: th = 10 dx, so the draft 0.1 th is one particle spacing.
+                            # At th = 4 dx (case A's floe at the paper's D/80, draft 0.4 dx) the
+                            # floe rests on the free-surface row of particles, whose pressure
+                            # noise exceeds the 39 Pa that carries it: it is ejected within 0.05 s
+                            # with either pressure model (docs/coupling.md, "Resolving the draft").
   h_over_dx: 1.3
   delta: 0.1
   alpha: 0.02

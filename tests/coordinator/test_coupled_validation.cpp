@@ -84,12 +84,14 @@ int run_light_floe(const std::string& name, const std::string& sets, double t_fr
 }
 }  // namespace
 
-// The light floe (Section 5.1.4) with a coupling exchange every ice step: before Eq. 32 was
-// solved together with the ice's momentum (docs/coupling.md), the force alternated in sign and
-// grew ~1.7x per exchange, failing within 15 steps. Now the force settles on the weight.
+// The light floe (Section 5.1.4) with a coupling exchange every ice step, on a coarse lattice
+// (dx = 0.01, 4 particles through th): before Eq. 32 was solved together with the ice's momentum
+// (docs/coupling.md), the force alternated in sign and grew ~1.7x per exchange, failing within
+// 15 steps. Now the force settles on the weight.
 TEST(LightFloe, NoAlternatingAddedMassInstabilityPerExchange) {
   double hmin, hmax, fmean;
-  ASSERT_EQ(run_light_floe("floe_val_light_n1_", "--set run.t_end=0.05 --set run.max_substeps=1", 0.02, hmin, hmax,
+  ASSERT_EQ(run_light_floe("floe_val_light_n1_",
+                           "--set fluid.dx=0.01 --set run.t_end=0.05 --set run.max_substeps=1", 0.02, hmin, hmax,
                            fmean),
             0);
   const double dx = 0.01, weight = 100.0 * 0.04 * 0.3 * 9.81;
@@ -97,14 +99,28 @@ TEST(LightFloe, NoAlternatingAddedMassInstabilityPerExchange) {
   EXPECT_NEAR(fmean, weight, 0.15 * weight);
 }
 
-// Acceptance criterion of the light floe (not met yet, docs/coupling.md "Open"): stable to
-// t = 1.5 s with the default schedule, within a particle spacing of its draft. Measured: at the
-// default n = 9 the floe is ejected by t ~ 0.03 s for fluid h/dx 1.3, 1.385 and 2.0 and with the
-// converged subiterated schedule as well; n = 1 survives 0.75 s but its force noise grows ~6.6/s.
-TEST(LightFloe, DISABLED_StableForTenTimeUnitsAtItsDraft) {
+// The acceptance run: light_floe.yaml as it is (Eq. 32, the default schedule, th = 10 dx
+// so that the draft 0.1 th is one particle spacing) to t = 1.5 s = 10.5 sqrt(D/g). After the
+// settling damping (t > 0.5 s) the floe stays within half a spacing of its Archimedes draft and
+// the fluid carries its weight. Measured: heave 0.09 to 1.09 mm (dx = 4 mm), mean force 11.78 N
+// against a weight of 11.77 N.
+TEST(LightFloe, StableForTenTimeUnitsAtItsDraft) {
   double hmin, hmax, fmean;
   ASSERT_EQ(run_light_floe("floe_val_light_", "--set run.t_end=1.5", 0.5, hmin, hmax, fmean), 0);
-  const double dx = 0.01, weight = 100.0 * 0.04 * 0.3 * 9.81;
-  EXPECT_LT(std::max(std::abs(hmin), std::abs(hmax)), dx);
-  EXPECT_NEAR(fmean, weight, 0.05 * weight);
+  const double dx = 0.004, weight = 100.0 * 0.04 * 0.3 * 9.81;
+  EXPECT_LT(std::max(std::abs(hmin), std::abs(hmax)), 0.5 * dx) << "heave range [" << hmin << ", " << hmax << "] m";
+  EXPECT_NEAR(fmean, weight, 0.02 * weight) << "mean vertical fluid force vs the floe's weight";
+}
+
+// Section 5.1.4's comparison: on the same light floe, Adami's Eq. 37 does not hold the floe. The
+// paper's run collapsed at t = 0.134; here the floe is thrown out of the water (heave 41 mm, more
+// than its thickness, by t = 0.3 s) and a splashed fluid particle ends the run at t ~ 0.33 s.
+TEST(LightFloe, AdamiEq37ThrowsTheFloeOut) {
+  double hmin, hmax, fmean;
+  const int rc = run_light_floe("floe_val_light_eq37_",
+                                "--set run.t_end=0.45 --set fluid.ice_interface.pressure_model=adami_eq37", 0.0,
+                                hmin, hmax, fmean);
+  const double dx = 0.004;
+  EXPECT_TRUE(rc != 0 || hmax > 5 * dx) << "Eq. 37 kept the light floe at its draft: heave up to " << hmax << " m";
+  fs::remove_all(fs::temp_directory_path() / ("floe_val_light_eq37_" + std::to_string(getpid())));
 }
