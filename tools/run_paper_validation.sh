@@ -66,7 +66,7 @@ for name in "${all[@]}"; do
     echo "run_paper_validation: $name resumed from $out"
     cmd=("$bin" run --resume "$out" --no-progress "${user_args[@]}")
   else
-    rm -rf "$out"
+    rm -rf "$out" "$runs/$name.legs"
     args=()
     if [[ $profile == reduced ]]; then mapfile -t args < <(reduced_sets "$name"); fi
     read -r -a extra <<< "$(variant_sets "$name")"
@@ -74,8 +74,9 @@ for name in "${all[@]}"; do
     cmd=("$bin" run "$(case_file "$name")" --out "$out" --no-progress "${args[@]}" "${extra[@]}" "${user_args[@]}")
   fi
   start=$(date +%s)
-  if ! "${cmd[@]}" >> "$runs/$name.log" 2>&1; then
-    echo "run_paper_validation: $name failed after $(( $(date +%s) - start )) s; see $runs/$name.log" >&2
-  fi
+  rc=0
+  "${cmd[@]}" >> "$runs/$name.log" 2>&1 || rc=$?
+  echo $(( $(date +%s) - start )) >> "$runs/$name.legs"  # wall seconds of this leg, for the report
+  (( rc == 0 )) || echo "run_paper_validation: $name failed after $(( $(date +%s) - start )) s; see $runs/$name.log" >&2
 done
 /usr/bin/python3 "$here/tools/validation_report.py" "$runs" --out "$here/docs/validation.md"
