@@ -5,6 +5,7 @@ add_library(floe_coordinator
   src/check.cpp
   src/checkpoint_state.cpp
   src/keygen.cpp
+  src/interrupt.cpp
   src/launcher.cpp
   src/outputs.cpp
   src/peer.cpp

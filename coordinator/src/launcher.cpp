@@ -23,6 +23,9 @@ ChildProcess::ChildProcess(std::vector<std::string> argv) : argv_(std::move(argv
   if (pid_ == 0) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(127);  // the parent died before prctl took effect
+    // Ctrl-C on a terminal reaches the whole process group: the services ignore it, so the
+    // coordinator can finish the step, checkpoint both and stop them (InterruptWatch).
+    signal(SIGINT, SIG_IGN);
     // Services wait on the bus between steps. OpenMP threads that spin long (libgomp's default)
     // steal the cores the other service computes on; threads that sleep at once (PASSIVE) pay a
     // futex wake-up per parallel region. A short spin keeps a computing service's regions hot

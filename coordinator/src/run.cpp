@@ -22,6 +22,7 @@
 #include "floe/coordinator/breakup.hpp"
 #include "floe/coordinator/case_file.hpp"
 #include "floe/coordinator/checkpoint_state.hpp"
+#include "floe/coordinator/interrupt.hpp"
 #include "floe/coordinator/launcher.hpp"
 #include "floe/coordinator/outputs.hpp"
 #include "floe/coordinator/peer.hpp"
@@ -449,7 +450,9 @@ int Run::execute() {
   series_ = std::make_unique<TimeSeries>(out_ / "timeseries.csv", out_ / "timeseries.h5");
   std::optional<Failure> failure;
   bool stopped_early = false;
+  int interrupted_by = 0;
   Progress progress(opt_.progress);
+  const InterruptWatch interrupts;
   try {
     start_peers();
     if (!opt_.resume_dir.empty()) {
@@ -488,7 +491,10 @@ int Run::execute() {
         ended_after_fracture_ = true;
         break;
       }
-      if (opt_.stop_after_steps > 0 && state_.macro_step - first_step >= static_cast<std::uint64_t>(opt_.stop_after_steps)) {
+      const bool step_limit =
+          opt_.stop_after_steps > 0 && state_.macro_step - first_step >= static_cast<std::uint64_t>(opt_.stop_after_steps);
+      interrupted_by = InterruptWatch::received();
+      if (step_limit || interrupted_by) {
         if (latest_checkpoint(out_) != fs::absolute(checkpoint_folder(out_, state_.macro_step))) checkpoint();
         stopped_early = true;
         break;
@@ -521,6 +527,15 @@ int Run::execute() {
     std::cerr << "floecoupler: " << msg << "\n";
     std::cerr << "floecoupler: outputs kept in " << fs::absolute(out_).string() << "\n";
     return failure->code;
+  }
+  if (interrupted_by) {
+    const std::string why = std::string(interrupted_by == SIGINT ? "SIGINT" : "SIGTERM") + " " + where() +
+                            "; checkpoint written: " + last_checkpoint_;
+    write_summary("interrupted", why);
+    stop_services("coordinator interrupted");
+    std::cerr << "floecoupler: interrupted by " << why << "\n";
+    std::cerr << "floecoupler: continue with: floecoupler run --resume " << fs::absolute(out_).string() << "\n";
+    return 128 + interrupted_by;
   }
   write_summary(stopped_early ? "stopped" : "completed", "");
   stop_services("run completed");

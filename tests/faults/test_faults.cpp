@@ -230,6 +230,35 @@ TEST_F(Faults, IceServiceTooSlow) {
   resume_and_compare(out, {"--set", "run.services={}"});
 }
 
+// Ctrl-C on a terminal: SIGINT reaches the coordinator and both services (one process group).
+// The services ignore it; the coordinator finishes its macro step, checkpoints there, stops the
+// services, says how to continue and exits 130. Nothing is lost: the checkpoint is the last
+// time-series row, and --resume ends with the uninterrupted run's bits.
+TEST_F(Faults, CtrlCCheckpointsTheCurrentStepAndResumesExactly) {
+  const fs::path out = out_dir("interrupted");
+  const fs::path log = out.string() + ".log";
+  const pid_t coordinator = spawn(run_args(out), log);
+  wait_rows(coordinator, out, kKillAfterRows);
+  const std::vector<pid_t> services = children_of(coordinator);
+  ASSERT_EQ(services.size(), 2u);
+  for (pid_t s : services) ASSERT_EQ(kill(s, SIGINT), 0);
+  ASSERT_EQ(kill(coordinator, SIGINT), 0);
+  const auto code = wait_exit(coordinator, milliseconds(10000));
+  ASSERT_TRUE(code.has_value()) << "coordinator still running after SIGINT";
+  EXPECT_EQ(*code, 130) << slurp(log);
+  for (pid_t s : services)
+    EXPECT_TRUE(wait_until([&] { return process_gone(s); }, milliseconds(3000))) << process_name(s) << " left running";
+  const std::string text = slurp(log);
+  EXPECT_NE(text.find("floecoupler: interrupted by SIGINT at macro step "), std::string::npos) << text;
+  EXPECT_NE(text.find("continue with: floecoupler run --resume " + fs::absolute(out).string()), std::string::npos) << text;
+  EXPECT_NE(slurp(out / "summary.json").find("\"status\": \"interrupted\""), std::string::npos);
+  const long rows = static_cast<long>(csv_data_rows(out / "timeseries.csv"));
+  EXPECT_EQ(latest_checkpoint_step(out), rows - 1) << "the checkpoint is not at the last completed macro step";
+  EXPECT_LT(latest_checkpoint_step(out), kSteps);
+  check_outputs(out, -1, "", false);
+  resume_and_compare(out);
+}
+
 // kill -9 of the coordinator: the services it launched must not outlive it, and the run
 // resumes from its last checkpoint.
 TEST_F(Faults, CoordinatorKilled) {
