@@ -152,6 +152,21 @@ class Faults : public ::testing::Test {
         << "timeseries.csv differs from the uninterrupted run after resume";
   }
 
+  // A coupled run started and past kKillAfterRows rows, with the services it launched.
+  struct Started {
+    fs::path out, log;
+    pid_t coordinator;
+    std::vector<pid_t> services;
+  };
+  Started start_run(const std::string& name) {
+    Started r{out_dir(name), {}, -1, {}};
+    r.log = r.out.string() + ".log";
+    r.coordinator = spawn(run_args(r.out), r.log);
+    wait_rows(r.coordinator, r.out, kKillAfterRows);
+    r.services = children_of(r.coordinator);
+    return r;
+  }
+
   // Kills or freezes one service mid-run; checks everything the issue lists.
   void service_fault(const std::string& service, int signal) {
     const fs::path out = out_dir(service + "_" + std::to_string(signal));
@@ -235,11 +250,7 @@ TEST_F(Faults, IceServiceTooSlow) {
 // services, says how to continue and exits 130. Nothing is lost: the checkpoint is the last
 // time-series row, and --resume ends with the uninterrupted run's bits.
 TEST_F(Faults, CtrlCCheckpointsTheCurrentStepAndResumesExactly) {
-  const fs::path out = out_dir("interrupted");
-  const fs::path log = out.string() + ".log";
-  const pid_t coordinator = spawn(run_args(out), log);
-  wait_rows(coordinator, out, kKillAfterRows);
-  const std::vector<pid_t> services = children_of(coordinator);
+  const auto [out, log, coordinator, services] = start_run("interrupted");
   ASSERT_EQ(services.size(), 2u);
   for (pid_t s : services) ASSERT_EQ(kill(s, SIGINT), 0);
   ASSERT_EQ(kill(coordinator, SIGINT), 0);
@@ -262,11 +273,7 @@ TEST_F(Faults, CtrlCCheckpointsTheCurrentStepAndResumesExactly) {
 // kill -9 of the coordinator: the services it launched must not outlive it, and the run
 // resumes from its last checkpoint.
 TEST_F(Faults, CoordinatorKilled) {
-  const fs::path out = out_dir("coordinator_killed");
-  const fs::path log = out.string() + ".log";
-  const pid_t coordinator = spawn(run_args(out), log);
-  wait_rows(coordinator, out, kKillAfterRows);
-  const std::vector<pid_t> services = children_of(coordinator);
+  const auto [out, log, coordinator, services] = start_run("coordinator_killed");
   ASSERT_EQ(services.size(), 2u);
   const auto t0 = Clock::now();
   ASSERT_EQ(kill(coordinator, SIGKILL), 0);
