@@ -1,13 +1,19 @@
 // bench_coupled: the same coupled case (about 83k fluid, 1.9k ice particles) run through the
-// services over ipc and in-process, side by side in one benchmark run. Counters:
-// items_per_second = fluid particle-steps per second; bus_fraction = bus_seconds / wall_seconds
-// of the multi-process run (from its summary.json).
+// services over ipc and in-process, side by side in one benchmark run.
+//  BM_CoupledInProcess, BM_CoupledServices: items_per_second = fluid particle-steps per second;
+//    bus_fraction = bus_seconds / wall_seconds of the multi-process run (from its summary.json).
+//  BM_CoupledServicesOverInProcess: pairs of runs, in-process then services, one after the
+//    other; counters are medians over the pairs, so a noisy shared machine moves both runs of a
+//    pair alike: wall_ratio = services / in-process wall_seconds (the target is <= 1.10),
+//    bus_fraction (target < 5%).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "floe/coordinator/run.hpp"
 
@@ -21,42 +27,78 @@ double json_number(const std::string& text, const std::string& key) {
   return std::stod(text.substr(at + key.size() + 3));
 }
 
-void run_coupled(benchmark::State& state, bool in_process) {
+struct Measured {
+  double wall = 0.0, bus = 0.0, fluid = 0.0;
+};
+
+// One run of kSteps macro steps; false if it failed.
+bool run_once(bool in_process, Measured& m) {
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / (in_process ? "bench_coupled_inproc" : "bench_coupled_services");
+  floe::coordinator::RunOptions o;
+  o.case_file = std::string(FLOE_SOURCE_DIR) + "/bench/coupled_80k.yaml";
+  o.out_dir = out;
+  o.in_process = in_process;
+  o.stop_after_steps = kSteps;
+  o.progress = false;
+  o.plots = false;
+  o.quiet_summary = true;
+  if (floe::coordinator::run_case(o) != 0) return false;
+  std::ifstream in(out / "summary.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  m = {json_number(ss.str(), "wall_seconds"), json_number(ss.str(), "bus_seconds"), json_number(ss.str(), "fluid")};
+  std::filesystem::remove_all(out);
+  return true;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void run_coupled(benchmark::State& state, bool in_process) {
   double wall = 0.0, bus = 0.0, fluid = 0.0;
   for (auto _ : state) {
-    floe::coordinator::RunOptions o;
-    o.case_file = std::string(FLOE_SOURCE_DIR) + "/bench/coupled_80k.yaml";
-    o.out_dir = out;
-    o.in_process = in_process;
-    o.stop_after_steps = kSteps;
-    o.progress = false;
-    o.quiet_summary = true;
-    if (floe::coordinator::run_case(o) != 0) {
+    Measured m;
+    if (!run_once(in_process, m)) {
       state.SkipWithError("the coupled run failed; see its summary.json");
       return;
     }
-    std::ifstream in(out / "summary.json");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    wall += json_number(ss.str(), "wall_seconds");
-    bus += json_number(ss.str(), "bus_seconds");
-    fluid = json_number(ss.str(), "fluid");
+    wall += m.wall;
+    bus += m.bus;
+    fluid = m.fluid;
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kSteps * fluid));
   state.counters["bus_fraction"] = wall > 0 ? bus / wall : 0.0;
   state.counters["fluid_particles"] = fluid;
-  std::filesystem::remove_all(out);
 }
 
 void BM_CoupledServices(benchmark::State& state) { run_coupled(state, false); }
 void BM_CoupledInProcess(benchmark::State& state) { run_coupled(state, true); }
 
+void BM_CoupledServicesOverInProcess(benchmark::State& state) {
+  std::vector<double> ratio, bus_fraction;
+  for (auto _ : state) {
+    Measured a, b;
+    if (!run_once(true, a) || !run_once(false, b)) {
+      state.SkipWithError("a coupled run failed; see its summary.json");
+      return;
+    }
+    ratio.push_back(b.wall / a.wall);
+    bus_fraction.push_back(b.bus / b.wall);
+  }
+  state.counters["wall_ratio"] = median(ratio);
+  state.counters["wall_ratio_min"] = *std::min_element(ratio.begin(), ratio.end());
+  state.counters["wall_ratio_max"] = *std::max_element(ratio.begin(), ratio.end());
+  state.counters["bus_fraction"] = median(bus_fraction);
+}
+
 }  // namespace
 
 BENCHMARK(BM_CoupledInProcess)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_CoupledServices)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_CoupledInProcess)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime()->Name("BM_CoupledInProcess_again");
+BENCHMARK(BM_CoupledServicesOverInProcess)->Unit(benchmark::kSecond)->Iterations(5)->UseRealTime();
 
 BENCHMARK_MAIN();
