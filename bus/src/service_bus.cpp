@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstring>
 #include <random>
 #include <sstream>
 
@@ -15,31 +14,7 @@ namespace floe::bus {
 namespace v1 = floe::v1;
 using std::chrono::milliseconds;
 
-// Bus thread -> caller thread, passed as a pointer over the inproc PAIR (same process).
-struct ServiceBus::Event {
-  enum class Kind { request, shutdown, lost };
-  Kind kind = Kind::request;
-  v1::Envelope envelope;
-  std::string text;
-  milliseconds silent{0};
-};
-
 namespace {
-
-template <class T>
-void send_pointer(zmq::socket_t& socket, T* pointer) {
-  zmq::message_t message(&pointer, sizeof pointer);
-  socket.send(message, zmq::send_flags::none);
-}
-
-template <class T>
-T* recv_pointer(zmq::socket_t& socket, zmq::recv_flags flags) {
-  zmq::message_t message;
-  if (!socket.recv(message, flags) || message.size() != sizeof(T*)) return nullptr;
-  T* pointer = nullptr;
-  std::memcpy(&pointer, message.data(), sizeof pointer);
-  return pointer;
-}
 
 bool poll_in(zmq::socket_t& socket, milliseconds timeout) {
   zmq::pollitem_t item{static_cast<void*>(socket), 0, ZMQ_POLLIN, 0};
@@ -62,7 +37,7 @@ ServiceBus::ServiceBus(zmq::context_t& context, std::string endpoint, v1::Hello 
 
 ServiceBus::~ServiceBus() {
   try {
-    stop_bus_thread();
+    stop_keeper();
   } catch (...) {
   }
 }
@@ -149,194 +124,213 @@ v1::Accept ServiceBus::connect(milliseconds timeout) {
     if (accept.heartbeat_ms() > 0) options_.heartbeat_ms = accept.heartbeat_ms();
     if (accept.timeout_ms() > 0) options_.timeout_ms = accept.timeout_ms();
 
-    const std::string pair = "inproc://floe-service-bus-" + std::to_string(reinterpret_cast<std::uintptr_t>(this));
-    bus_side_ = zmq::socket_t(context_, zmq::socket_type::pair);
-    bus_side_.set(zmq::sockopt::linger, 0);
-    bus_side_.bind(pair);
-    user_side_ = zmq::socket_t(context_, zmq::socket_type::pair);
-    user_side_.set(zmq::sockopt::linger, 0);
-    user_side_.connect(pair);
     if (monitor) zmq_socket_monitor(dealer_.handle(), nullptr, 0);
-    thread_ = std::thread([this] { bus_loop(); });
+    last_seen_ = last_sent_ = Clock::now();
+    busy_ = true;  // until serve(): the caller configures its solver while the keeper tends the link
+    keeper_ = std::thread([this] { keeper_loop(); });
     return accept;
   }
 }
 
-void ServiceBus::bus_loop() {
-  auto post = [this](Event::Kind kind, std::string text, milliseconds silent = milliseconds{0}) {
-    auto* event = new Event;
-    event->kind = kind;
-    event->text = std::move(text);
-    event->silent = silent;
-    send_pointer(bus_side_, event);
-  };
-  Clock::time_point last_seen = Clock::now();
-  Clock::time_point last_sent = last_seen;
-  std::uint64_t macro_step = 0;
-  double sim_time = 0.0;
-  auto send = [&](v1::Envelope& envelope) {
-    auto* header = envelope.mutable_header();
-    header->set_protocol_version(kProtocolVersion);
-    header->set_run_id(run_id_);
-    header->set_seq(++out_seq_);
-    dealer_.send(detail::encode(envelope), zmq::send_flags::none);
-    last_sent = Clock::now();
-  };
-  auto send_error = [&](v1::ErrorCode code, const std::string& why) {
-    log("frame from coordinator: " + v1::ErrorCode_Name(code) + ": " + why);
-    v1::Envelope error;
-    error.mutable_error()->set_code(code);
-    error.mutable_error()->set_message(why);
-    error.mutable_header()->set_macro_step(macro_step);
-    error.mutable_header()->set_sim_time(sim_time);
-    send(error);
-  };
-  const milliseconds heartbeat{options_.heartbeat_ms};
-  const milliseconds timeout{options_.timeout_ms};
-  try {
-    for (;;) {
-      auto wake = std::min(last_sent + heartbeat, last_seen + timeout + milliseconds{1});
-      auto wait = std::clamp(std::chrono::duration_cast<milliseconds>(wake - Clock::now()) + milliseconds{1},
-                             milliseconds{0}, heartbeat);
-      zmq::pollitem_t items[] = {{static_cast<void*>(dealer_), 0, ZMQ_POLLIN, 0},
-                                 {static_cast<void*>(bus_side_), 0, ZMQ_POLLIN, 0}};
-      detail::poll(items, 2, wait);
-      // Replies from the handler.
-      while (items[1].revents & ZMQ_POLLIN) {
-        zmq::message_t message;
-        if (!bus_side_.recv(message, zmq::recv_flags::dontwait)) break;
-        v1::Envelope* reply = nullptr;
-        std::memcpy(&reply, message.data(), sizeof reply);
-        if (!reply) return;  // the ServiceBus is being destroyed
-        std::unique_ptr<v1::Envelope> owned(reply);
-        send(*owned);
-      }
-      // Frames from the coordinator.
-      for (;;) {
-        zmq::message_t message;
-        if (!dealer_.recv(message, zmq::recv_flags::dontwait)) break;
-        while (message.more()) {  // only single-part frames are ours
-          zmq::message_t extra;
-          if (!dealer_.recv(extra, zmq::recv_flags::dontwait) || !extra.more()) break;
-        }
-        last_seen = Clock::now();  // any frame counts as a heartbeat
-        auto event = std::make_unique<Event>();
-        std::string why;
-        v1::ErrorCode code =
-            detail::check_frame(message.data(), message.size(), options_.max_frame_bytes, event->envelope, why);
-        if (code == v1::ERROR_CODE_UNSPECIFIED) code = detail::check_seq(event->envelope, in_seq_, why);
-        if (code != v1::ERROR_CODE_UNSPECIFIED) {
-          if (event->envelope.has_error())
-            log("dropped bad Error frame from coordinator: " + why);
-          else
-            send_error(code, why);
-          continue;
-        }
-        const v1::Envelope& envelope = event->envelope;
-        macro_step = envelope.header().macro_step();
-        sim_time = envelope.header().sim_time();
-        switch (envelope.body_case()) {
-          case v1::Envelope::kHeartbeat: break;
-          case v1::Envelope::kError:
-            log("coordinator reported " + v1::ErrorCode_Name(envelope.error().code()) + ": " +
-                envelope.error().message());
-            break;
-          case v1::Envelope::kShutdown: {
-            v1::Envelope ack;
-            ack.mutable_shutdown_ack();
-            ack.mutable_header()->set_macro_step(macro_step);
-            ack.mutable_header()->set_sim_time(sim_time);
-            send(ack);
-            post(Event::Kind::shutdown, envelope.shutdown().reason());
-            return;
-          }
-          case v1::Envelope::kHello:
-          case v1::Envelope::kAccept:
-          case v1::Envelope::kRefuse:
-            send_error(v1::BAD_REQUEST, std::string(body_name(envelope)) + " after the handshake; not a request");
-            break;
-          default: event->kind = Event::Kind::request; send_pointer(bus_side_, event.release());
-        }
-      }
-      const auto now = Clock::now();
-      if (now - last_sent >= heartbeat) {
-        v1::Envelope beat;
-        beat.mutable_heartbeat();
-        beat.mutable_header()->set_macro_step(macro_step);
-        beat.mutable_header()->set_sim_time(sim_time);
-        send(beat);
-      }
-      const auto silent = std::chrono::duration_cast<milliseconds>(now - last_seen);
-      if (silent > timeout) {
-        const std::string what = "coordinator at " + endpoint_ + " silent for " + std::to_string(silent.count()) +
-                                 " ms (timeout " + std::to_string(timeout.count()) +
-                                 " ms); it crashed, hung or the network is down";
-        log(what);
-        dealer_.set(zmq::sockopt::linger, 0);  // nobody will read what is still queued
-        post(Event::Kind::lost, what, silent);
+void ServiceBus::send_frame(v1::Envelope& envelope) {
+  auto* header = envelope.mutable_header();
+  header->set_protocol_version(kProtocolVersion);
+  header->set_run_id(run_id_);
+  header->set_seq(++out_seq_);
+  dealer_.send(detail::encode(envelope), zmq::send_flags::none);
+  last_sent_ = Clock::now();
+}
+
+void ServiceBus::send_error(v1::ErrorCode code, const std::string& why) {
+  log("frame from coordinator: " + v1::ErrorCode_Name(code) + ": " + why);
+  v1::Envelope error;
+  error.mutable_error()->set_code(code);
+  error.mutable_error()->set_message(why);
+  error.mutable_header()->set_macro_step(macro_step_);
+  error.mutable_header()->set_sim_time(sim_time_);
+  send_frame(error);
+}
+
+void ServiceBus::drain_incoming() {
+  while (!shutdown_seen_) {
+    zmq::message_t message;
+    if (!dealer_.recv(message, zmq::recv_flags::dontwait)) return;
+    while (message.more()) {  // only single-part frames are ours
+      zmq::message_t extra;
+      if (!dealer_.recv(extra, zmq::recv_flags::dontwait) || !extra.more()) break;
+    }
+    last_seen_ = Clock::now();  // any frame counts as a heartbeat
+    Event event;
+    std::string why;
+    v1::ErrorCode code =
+        detail::check_frame(message.data(), message.size(), options_.max_frame_bytes, event.envelope, why);
+    if (code == v1::ERROR_CODE_UNSPECIFIED) code = detail::check_seq(event.envelope, in_seq_, why);
+    if (code != v1::ERROR_CODE_UNSPECIFIED) {
+      if (event.envelope.has_error())
+        log("dropped bad Error frame from coordinator: " + why);
+      else
+        send_error(code, why);
+      continue;
+    }
+    const v1::Envelope& envelope = event.envelope;
+    macro_step_ = envelope.header().macro_step();
+    sim_time_ = envelope.header().sim_time();
+    switch (envelope.body_case()) {
+      case v1::Envelope::kHeartbeat: break;
+      case v1::Envelope::kError:
+        log("coordinator reported " + v1::ErrorCode_Name(envelope.error().code()) + ": " + envelope.error().message());
+        break;
+      case v1::Envelope::kShutdown: {
+        v1::Envelope ack;
+        ack.mutable_shutdown_ack();
+        ack.mutable_header()->set_macro_step(macro_step_);
+        ack.mutable_header()->set_sim_time(sim_time_);
+        send_frame(ack);
+        event.kind = Event::Kind::shutdown;
+        event.text = envelope.shutdown().reason();
+        shutdown_seen_ = true;  // nothing after Shutdown is read or answered
+        queue_.push_back(std::move(event));
         return;
       }
+      case v1::Envelope::kHello:
+      case v1::Envelope::kAccept:
+      case v1::Envelope::kRefuse:
+        send_error(v1::BAD_REQUEST, std::string(body_name(envelope)) + " after the handshake; not a request");
+        break;
+      default: event.kind = Event::Kind::request; queue_.push_back(std::move(event));
     }
+  }
+}
+
+void ServiceBus::keep_link() {
+  if (shutdown_seen_ || link_down_) return;
+  const auto now = Clock::now();
+  if (now - last_sent_ >= milliseconds{options_.heartbeat_ms}) {
+    v1::Envelope beat;
+    beat.mutable_heartbeat();
+    beat.mutable_header()->set_macro_step(macro_step_);
+    beat.mutable_header()->set_sim_time(sim_time_);
+    send_frame(beat);
+  }
+  const auto silent = std::chrono::duration_cast<milliseconds>(now - last_seen_);
+  if (silent > milliseconds{options_.timeout_ms}) {
+    const std::string what = "coordinator at " + endpoint_ + " silent for " + std::to_string(silent.count()) +
+                             " ms (timeout " + std::to_string(options_.timeout_ms) +
+                             " ms); it crashed, hung or the network is down";
+    log(what);
+    dealer_.set(zmq::sockopt::linger, 0);  // nobody will read what is still queued
+    link_lost(what, silent);
+  }
+}
+
+void ServiceBus::link_lost(const std::string& what, milliseconds silent) {
+  link_down_ = true;
+  Event event;
+  event.kind = Event::Kind::lost;
+  event.text = what;
+  event.silent = silent;
+  queue_.push_back(std::move(event));
+}
+
+void ServiceBus::tend_socket() {
+  try {
+    drain_incoming();
+    keep_link();
   } catch (const std::exception& e) {
-    post(Event::Kind::lost, std::string("service bus thread failed: ") + e.what());
+    link_lost(std::string("service bus failed: ") + e.what(), milliseconds{0});
+  }
+}
+
+Clock::time_point ServiceBus::next_duty() const {
+  return std::min(last_sent_ + milliseconds{options_.heartbeat_ms},
+                  last_seen_ + milliseconds{options_.timeout_ms} + milliseconds{1});
+}
+
+void ServiceBus::keeper_loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stop_) {
+    // Idle keepers sleep a heartbeat at a time: serve() never has to wake one.
+    const bool on_duty = busy_ && !shutdown_seen_ && !link_down_;
+    wake_.wait_until(lock, on_duty ? next_duty() : Clock::now() + milliseconds{options_.heartbeat_ms});
+    if (!stop_ && busy_) tend_socket();
   }
 }
 
 std::string ServiceBus::serve(const Handler& handler) {
-  if (!thread_.joinable()) throw BusError("ServiceBus::serve needs a successful connect() first");
+  if (!keeper_.joinable()) throw BusError("ServiceBus::serve needs a successful connect() first");
+  set_busy(false);
   for (;;) {
-    // The bus thread always posts shutdown or lost before it ends, so this loop ends too.
-    if (!poll_in(user_side_, milliseconds{options_.timeout_ms})) continue;
-    std::unique_ptr<Event> event(recv_pointer<Event>(user_side_, zmq::recv_flags::dontwait));
-    if (!event) continue;
-    switch (event->kind) {
-      case Event::Kind::shutdown: stop_bus_thread(); return event->text;
-      case Event::Kind::lost: stop_bus_thread(); throw PeerLost(v1::ROLE_UNSPECIFIED, event->silent, event->text);
+    if (queue_.empty()) {
+      const auto wait = std::clamp(
+          std::chrono::duration_cast<milliseconds>(next_duty() - Clock::now()) + milliseconds{1}, milliseconds{0},
+          milliseconds{options_.heartbeat_ms});
+      zmq::pollitem_t item{static_cast<void*>(dealer_), 0, ZMQ_POLLIN, 0};
+      try {
+        detail::poll(&item, 1, wait);
+      } catch (const std::exception& e) {
+        link_lost(std::string("service bus failed: ") + e.what(), milliseconds{0});
+      }
+      tend_socket();
+      continue;
+    }
+    Event event = std::move(queue_.front());
+    queue_.pop_front();
+    switch (event.kind) {
+      case Event::Kind::shutdown: stop_keeper(); return event.text;
+      case Event::Kind::lost: stop_keeper(); throw PeerLost(v1::ROLE_UNSPECIFIED, event.silent, event.text);
       case Event::Kind::request: break;
     }
-    const v1::Envelope& request = event->envelope;
-    auto reply = std::make_unique<v1::Envelope>();
+    set_busy(true);
+    v1::Envelope reply = answer(handler, event.envelope);
+    set_busy(false);
+    // A reply after Shutdown or after the coordinator was lost has nobody to go to.
+    if (shutdown_seen_ || link_down_) continue;
     try {
-      *reply = handler(request);
-      if (reply->body_case() == v1::Envelope::BODY_NOT_SET) {
-        reply->Clear();
-        reply->mutable_error()->set_code(v1::BAD_REQUEST);
-        reply->mutable_error()->set_message("service has no answer to " + std::string(body_name(request)) +
-                                            "; this solver does not handle that request");
-      }
+      send_frame(reply);
     } catch (const std::exception& e) {
-      reply->Clear();
-      reply->mutable_error()->set_code(v1::SOLVER_FAILURE);
-      reply->mutable_error()->set_message(std::string(body_name(request)) + " failed: " + e.what());
-      log(reply->error().message());
+      link_lost(std::string("service bus failed: ") + e.what(), milliseconds{0});
     }
-    if (!reply->has_header() || (reply->header().macro_step() == 0 && reply->header().sim_time() == 0.0)) {
-      reply->mutable_header()->set_macro_step(request.header().macro_step());
-      reply->mutable_header()->set_sim_time(request.header().sim_time());
-    }
-    send_pointer(user_side_, reply.release());
   }
 }
 
-void ServiceBus::stop_bus_thread() {
-  if (thread_.joinable()) {
-    send_pointer<v1::Envelope>(user_side_, nullptr);
-    thread_.join();
-  }
-  // Both sockets belong to this thread again; free what is still queued.
-  auto drain = [](zmq::socket_t& socket, auto deleter) {
-    if (!socket) return;
-    zmq::message_t message;
-    while (socket.recv(message, zmq::recv_flags::dontwait)) {
-      if (message.size() != sizeof(void*)) continue;
-      void* pointer = nullptr;
-      std::memcpy(&pointer, message.data(), sizeof pointer);
-      deleter(pointer);
+v1::Envelope ServiceBus::answer(const Handler& handler, const v1::Envelope& request) const {
+  v1::Envelope reply;
+  try {
+    reply = handler(request);
+    if (reply.body_case() == v1::Envelope::BODY_NOT_SET) {
+      reply.Clear();
+      reply.mutable_error()->set_code(v1::BAD_REQUEST);
+      reply.mutable_error()->set_message("service has no answer to " + std::string(body_name(request)) +
+                                         "; this solver does not handle that request");
     }
-  };
-  drain(bus_side_, [](void* p) { delete static_cast<v1::Envelope*>(p); });
-  drain(user_side_, [](void* p) { delete static_cast<Event*>(p); });
-  finished_ = true;
+  } catch (const std::exception& e) {
+    reply.Clear();
+    reply.mutable_error()->set_code(v1::SOLVER_FAILURE);
+    reply.mutable_error()->set_message(std::string(body_name(request)) + " failed: " + e.what());
+    log(reply.error().message());
+  }
+  if (!reply.has_header() || (reply.header().macro_step() == 0 && reply.header().sim_time() == 0.0)) {
+    reply.mutable_header()->set_macro_step(request.header().macro_step());
+    reply.mutable_header()->set_sim_time(request.header().sim_time());
+  }
+  return reply;
+}
+
+void ServiceBus::set_busy(bool busy) {
+  // The mutex hands the socket over (and is the memory barrier ZeroMQ asks for when a socket
+  // changes threads). No notify: the keeper finds out at its next wake-up.
+  std::lock_guard<std::mutex> lock(mutex_);
+  busy_ = busy;
+}
+
+void ServiceBus::stop_keeper() {
+  if (!keeper_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  keeper_.join();
 }
 
 }  // namespace floe::bus

@@ -2,14 +2,19 @@
 // A service's end of the bus: one ZeroMQ DEALER connected to the coordinator's endpoint.
 // The service may start before or after the coordinator (the DEALER reconnects).
 //
-// After connect() a bus thread owns the socket: it answers heartbeats and checks the
-// coordinator's liveness while the handler computes on the caller's thread (they talk over
-// an inproc PAIR). Frames that fail the checks (too large, unparsable, wrong version, seq
+// The caller's thread owns the socket while it waits for a request, and receives, checks and
+// answers frames itself, so a request reaches the handler and its reply leaves with no thread
+// hop beyond ZeroMQ's own I/O thread. While the handler computes (and between connect() and
+// serve()) a keeper thread takes the socket over under a mutex: it wakes once per heartbeat,
+// sends Heartbeat, reads what arrived (queueing requests and Shutdown for the caller) and
+// checks the coordinator's liveness. Frames that fail the checks (too large, unparsable, wrong version, seq
 // repeated or skipped, empty body) get an Error reply and are dropped (and logged); the
 // bus keeps serving. Error frames from the coordinator are logged and not answered.
 
+#include <condition_variable>
+#include <deque>
 #include <functional>
-#include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -43,9 +48,26 @@ class ServiceBus {
   std::string serve(const Handler& handler);
 
  private:
-  struct Event;
-  void bus_loop();
-  void stop_bus_thread();
+  struct Event {
+    enum class Kind { request, shutdown, lost };
+    Kind kind = Kind::request;
+    floe::v1::Envelope envelope;
+    std::string text;
+    std::chrono::milliseconds silent{0};
+  };
+  // These run on whichever thread owns the socket (the caller when !busy_, else the keeper
+  // holding mutex_); queue_ and the link state below belong to the socket's owner.
+  void send_frame(floe::v1::Envelope& envelope);
+  void send_error(floe::v1::ErrorCode code, const std::string& why);
+  void drain_incoming();  // reads every waiting frame; queues requests and Shutdown
+  void keep_link();       // Heartbeat when due; queues `lost` when the coordinator went silent
+  void link_lost(const std::string& what, std::chrono::milliseconds silent);
+  void tend_socket();     // drain_incoming + keep_link, a failing socket queued as `lost`
+  Clock::time_point next_duty() const;
+  floe::v1::Envelope answer(const Handler& handler, const floe::v1::Envelope& request) const;
+  void set_busy(bool busy);
+  void keeper_loop();
+  void stop_keeper();
   void log(const std::string& message) const;
 
   zmq::context_t& context_;
@@ -54,12 +76,21 @@ class ServiceBus {
   BusOptions options_;
   std::string run_id_;
   zmq::socket_t dealer_;
-  zmq::socket_t user_side_;  // caller's end of the PAIR
-  zmq::socket_t bus_side_;   // bus thread's end of the PAIR
   std::uint64_t out_seq_ = 0;
   std::uint64_t in_seq_ = 0;
-  std::thread thread_;
-  bool finished_ = false;
+  std::uint64_t macro_step_ = 0;  // of the last frame received, for our Heartbeat and Error headers
+  double sim_time_ = 0.0;
+  Clock::time_point last_seen_;
+  Clock::time_point last_sent_;
+  std::deque<Event> queue_;
+  bool shutdown_seen_ = false;
+  bool link_down_ = false;
+
+  std::mutex mutex_;  // guards busy_ and stop_, and the socket while busy_
+  std::condition_variable wake_;
+  bool busy_ = false;
+  bool stop_ = false;
+  std::thread keeper_;
 };
 
 }  // namespace floe::bus
