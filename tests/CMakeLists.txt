@@ -2,7 +2,7 @@
 include(GoogleTest)
 set(FLOE_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 set(FLOE_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
-foreach(area sph bus coupling fluid ice coordinator cases faults fuzz replay)
+foreach(area sph bus coupling fluid ice coordinator cases faults fuzz replay tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

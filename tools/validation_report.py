@@ -72,15 +72,51 @@ def first_fracture_time(summary):
     return t / (d / 9.81) ** 0.5 if d else None
 
 
-def geometry(runs, name):
-    """(dx / D, tank length / D) from the run's own case.yaml (the case with its --set overrides)."""
+def first_yield(runs, name, depth, strain=0.1):
+    """(t / sqrt(D/g), x / D) of the first ice snapshot whose accumulated plastic strain reaches
+    `strain` (the paper's breaking indicator, Section 5.1.2): x is the strain-weighted centre of
+    the particles above it, from the floe's up-wave edge in that snapshot. None when none does."""
+    folder = os.path.join(runs, name, "snapshots")
+    try:
+        import h5py
+        files = sorted(f for f in os.listdir(folder) if f.startswith("ice_") and f.endswith(".h5"))
+    except (OSError, ImportError):
+        return None
+    for f in files:
+        with h5py.File(os.path.join(folder, f), "r") as h:
+            e = h["plastic_strain"][:]
+            if e.max() < strain:
+                continue
+            x = h["x"][:]
+            t = h.attrs.get("time", h.attrs.get("t_s"))
+        hot = e >= strain
+        centre = float((x[hot] * e[hot]).sum() / e[hot].sum() - x.min())
+        t_nd = float(t) / (depth / 9.81) ** 0.5 if t is not None and depth else None
+        return t_nd, centre / depth
+    return None
+
+
+def run_case(runs, name):
+    """The run's own case.yaml (the case with its --set overrides) as a dict, or None."""
     try:
         import yaml
         with open(os.path.join(runs, name, "case.yaml")) as f:
-            case = yaml.safe_load(f)
+            return yaml.safe_load(f)
     except (OSError, ImportError, ValueError):
+        return None
+
+
+def case_depth(runs, name):
+    case = run_case(runs, name) or {}
+    return float((case.get("units") or {}).get("D", 0) or 0) or None
+
+
+def geometry(runs, name):
+    """(dx / D, tank length / D) from the run's own case.yaml."""
+    case = run_case(runs, name)
+    if case is None:
         return None, None
-    depth = float((case.get("units") or {}).get("D", 0) or 0)
+    depth = case_depth(runs, name)
     fluid = case.get("fluid") or {}
 
     def over_d(v):
@@ -93,6 +129,15 @@ def geometry(runs, name):
         return over_d(fluid.get("dx")), over_d((fluid.get("tank") or {}).get("length"))
     except (TypeError, ValueError):
         return None, None
+
+
+def yield_text(runs, name, depth, experiment):
+    y = first_yield(runs, name, depth)
+    if y is None:
+        return "-"
+    t, x = y
+    err = f" ({abs(x - experiment) / experiment:.0%})" if experiment else ""
+    return f"{x:.3g}{err} at {fmt(t, 3)}"
 
 
 def fmt(v, digits=4):
@@ -109,13 +154,15 @@ def main():
              f"on {platform.node()} ({platform.machine()}, {os.cpu_count()} cores). Do not edit by hand.", "",
              "## Fracture length, regular waves (Section 5.1.2, Table 2)", "",
              "| case | dx | tank | fracture length / D | experiment | error vs exp. | paper | error vs paper "
-             "| first fracture t / sqrt(D/g) | pieces | wall s (legs) | status |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| first fracture t / sqrt(D/g) | first yield x / D (error vs exp.) at t / sqrt(D/g) "
+             "| pieces | wall s (legs) | status |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name in ("case_a", "case_b", "case_a_no_treatment", "case_b_no_separation"):
         s = load(a.runs, name)
         base = name.split("_no_")[0]
         if s is None:
-            lines.append(f"| {name} | | | missing | {fmt(EXPERIMENT.get(base))} | | {fmt(PAPER.get(name))} | | | | | "
+            y = yield_text(a.runs, name, case_depth(a.runs, name), EXPERIMENT.get(base))
+            lines.append(f"| {name} | | | missing | {fmt(EXPERIMENT.get(base))} | | {fmt(PAPER.get(name))} | | | {y} | | | "
                          f"{progress(a.runs, name) or 'not run'} |")
             continue
         fl = s.get("fracture_length_over_D")
@@ -128,7 +175,8 @@ def main():
         tank_text = f"{tank:g} D" if tank else "?"
         wall, legs = wall_seconds(a.runs, name, s)
         lines.append(f"| {name} | {dx_text} | {tank_text} | {fmt(fl)} | {fmt(exp)} | {e1} | {fmt(pap)} | {e2} | "
-                     f"{fmt(first_fracture_time(s))} | {s.get('pieces')} | {fmt(wall, 6)} ({legs}) | {s.get('status')} |")
+                     f"{fmt(first_fracture_time(s))} | {yield_text(a.runs, name, s.get('depth_m'), exp)} | "
+                     f"{s.get('pieces')} | {fmt(wall, 6)} ({legs}) | {s.get('status')} |")
     lines += ["", "## Solitary waves: first piece length (Section 5.2, Fig. 19)", "",
               "| H / D | pieces | first piece length / D | status |", "|---|---|---|---|"]
     for tag, h in (("h015", 0.15), ("h0225", 0.225), ("h030", 0.3)):

@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""tools/validation_report.py on a synthetic runs folder: the errors against the experiment and
+the paper, the first-yield position from the ice snapshots, legs summed, runs in progress and
+missing runs named as such. Run with Debian's /usr/bin/python3 (h5py, yaml)."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import h5py
+import numpy as np
+
+REPORT = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "validation_report.py")
+
+
+def write_snapshot(path, time_s, x, strain):
+    with h5py.File(path, "w") as h:
+        h.attrs["time"] = time_s
+        h["x"] = np.asarray(x, dtype=float)
+        h["plastic_strain"] = np.asarray(strain, dtype=float)
+
+
+class ValidationReport(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        runs = self.runs = self.tmp.name
+        a = os.path.join(runs, "case_a")
+        os.makedirs(os.path.join(a, "snapshots"))
+        with open(os.path.join(a, "summary.json"), "w") as f:
+            json.dump({"status": "completed", "depth_m": 0.4, "fracture_length_over_D": 1.7, "pieces": 2,
+                       "fracture_events": [{"t_s": 8.0, "x_m": 12.0}], "wall_seconds": 5.0}, f)
+        with open(os.path.join(a, "case.yaml"), "w") as f:
+            f.write("units: {D: 0.4}\nfluid:\n  dx: 0.0125 D\n  tank: {length: 18 D}\n")
+        with open(os.path.join(runs, "case_a.legs"), "w") as f:
+            f.write("100\n200\n")
+        # Floe from x = 3.2 m; yield first in the second snapshot, at 3.2 + 0.6 and 3.2 + 0.7 m
+        # with strains 0.1 and 0.3: weighted centre 0.675 m = 1.6875 D from the edge, t = 1 s.
+        x = [3.2, 3.5, 3.8, 3.9, 4.7]
+        write_snapshot(os.path.join(a, "snapshots", "ice_000000.h5"), 0.5, x, [0, 0.05, 0.09, 0, 0])
+        write_snapshot(os.path.join(a, "snapshots", "ice_000001.h5"), 1.0, x, [0, 0.05, 0.1, 0.3, 0])
+        write_snapshot(os.path.join(a, "snapshots", "ice_000002.h5"), 1.5, x, [0.9, 0.9, 0.9, 0.9, 0.9])
+        b = os.path.join(runs, "case_b")
+        os.makedirs(b)
+        with open(os.path.join(b, "timeseries.csv"), "w") as f:
+            f.write("t_s,t_nd,macro_step,max_plastic_strain\n0.1,0.5,10,0\n2.0,9.9,200,0.04\n")
+        out = os.path.join(runs, "validation.md")
+        subprocess.run([sys.executable, REPORT, runs, "--out", out], check=True, capture_output=True)
+        with open(out) as f:
+            self.text = f.read()
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def row(self, name):
+        rows = [line for line in self.text.splitlines() if line.startswith(f"| {name} |")]
+        self.assertEqual(len(rows), 1, self.text)
+        return [c.strip() for c in rows[0].strip("|").split("|")]
+
+    def test_errors_against_experiment_and_paper(self):
+        r = self.row("case_a")
+        self.assertEqual(r[1:4], ["D/80", "18 D", "1.7"])
+        self.assertEqual(r[5], "4.6%")   # |1.7 - 1.625| / 1.625
+        self.assertEqual(r[7], "8.5%")   # |1.7 - 1.5675| / 1.5675
+        self.assertEqual(r[8], "39.62")  # 8 s / sqrt(0.4 / 9.81)
+
+    def test_first_yield_is_the_strain_weighted_centre_of_the_first_snapshot_past_0_1(self):
+        # 1.6875 D, 3.8% from 1.625; t = 1 s = 4.952 sqrt(D/g)
+        self.assertEqual(self.row("case_a")[9], "1.69 (4%) at 4.95")
+
+    def test_legs_are_summed(self):
+        self.assertEqual(self.row("case_a")[11], "300 (2)")
+
+    def test_run_in_progress_and_runs_missing(self):
+        self.assertIn("in progress: t = 9.9 sqrt(D/g), macro step 200", self.row("case_b")[-1])
+        self.assertEqual(self.row("case_a_no_treatment")[-1], "not run")
+
+
+if __name__ == "__main__":
+    unittest.main()
