@@ -3,9 +3,9 @@
 //  BM_CoupledInProcess, BM_CoupledServices: items_per_second = fluid particle-steps per second;
 //    bus_fraction = bus_seconds / wall_seconds of the multi-process run (from its summary.json).
 //  BM_CoupledServicesOverInProcess: pairs of runs, in-process then services, one after the
-//    other; counters are medians over the pairs, so a noisy shared machine moves both runs of a
-//    pair alike: wall_ratio = services / in-process wall_seconds (the target is <= 1.10),
-//    bus_fraction (target < 5%).
+//    other (alternating which goes first); counters are medians over 10 pairs, so a noisy shared
+//    machine moves both runs of a pair alike: wall_ratio = services / in-process wall_seconds
+//    (the target is <= 1.10), wall_ratio_of_totals (the summed walls), bus_fraction (target < 5%).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -80,16 +80,25 @@ void BM_CoupledInProcess(benchmark::State& state) { run_coupled(state, true); }
 
 void BM_CoupledServicesOverInProcess(benchmark::State& state) {
   std::vector<double> ratio, bus_fraction;
+  double in_process_total = 0.0, services_total = 0.0;
+  bool services_first = false;
   for (auto _ : state) {
+    // Alternate which mode of a pair runs first, so a drift of the machine's speed over the
+    // benchmark (another tenant, the host's clock) moves both modes alike.
     Measured a, b;
-    if (!run_once(true, a) || !run_once(false, b)) {
+    const bool ok = services_first ? run_once(false, b) && run_once(true, a) : run_once(true, a) && run_once(false, b);
+    if (!ok) {
       state.SkipWithError("a coupled run failed; see its summary.json");
       return;
     }
+    services_first = !services_first;
     ratio.push_back(b.wall / a.wall);
     bus_fraction.push_back(b.bus / b.wall);
+    in_process_total += a.wall;
+    services_total += b.wall;
   }
   state.counters["wall_ratio"] = median(ratio);
+  state.counters["wall_ratio_of_totals"] = services_total / in_process_total;
   state.counters["wall_ratio_min"] = *std::min_element(ratio.begin(), ratio.end());
   state.counters["wall_ratio_max"] = *std::max_element(ratio.begin(), ratio.end());
   state.counters["bus_fraction"] = median(bus_fraction);
@@ -99,6 +108,6 @@ void BM_CoupledServicesOverInProcess(benchmark::State& state) {
 
 BENCHMARK(BM_CoupledInProcess)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_CoupledServices)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_CoupledServicesOverInProcess)->Unit(benchmark::kSecond)->Iterations(5)->UseRealTime();
+BENCHMARK(BM_CoupledServicesOverInProcess)->Unit(benchmark::kSecond)->Iterations(10)->UseRealTime();
 
 BENCHMARK_MAIN();
