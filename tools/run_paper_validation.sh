@@ -5,9 +5,12 @@
 #
 # paper:   the case files as they are (dx = 0.0125 D, the 60 D tank): about 11 h for case A on
 #          2 cores (`floecoupler check cases/paper/case_a.yaml`).
-# reduced: the paper's dx (D/80) in an 18 D tank with the floe 8 D from the paddle (1.6
-#          wavelengths of case A), a 5 D sponge, a 2-period ramp for the regular waves, and each
-#          run ended 3 sqrt(D/g) after its first fracture: at most 1.8 h per regular-wave case.
+# reduced: the paper's dx (D/80) in a 21 D tank with the floe 8 D from the paddle (1.6
+#          wavelengths of case A), a 5 D sponge from 16 D, a 2-period ramp for the regular waves,
+#          and each run ended 3 sqrt(D/g) after its first fracture: up to 3.5 h per regular-wave
+#          case. (Session 4's case A ran in an 18 D tank, its sponge 1.25 D behind the floe; the
+#          sponge is now 4.25 D behind it, so that its reflection cannot shape the floe's bending.
+#          Case A had not broken a bond by t = 48, so regular waves now run to t = 60.)
 #          The case files cap n (run.max_substeps): at the Eq. 14-15 default the floe yields in
 #          still water (docs/coupling.md, "Case A's floe in still water"), at D/60 and at D/80.
 # RUN names (default: all): case_a case_b case_a_no_treatment case_b_no_separation
@@ -42,11 +45,11 @@ variant_sets() {  # run name -> the variant's --set arguments
 
 reduced_sets() {  # run name -> the reduced profile's --set arguments
   local base=${1%_no_*}
-  local common=(--set "fluid.tank.length=18 D" --set "fluid.water.length=18 D"
+  local common=(--set "fluid.tank.length=21 D" --set "fluid.water.length=21 D"
                 --set "ice.floe.left_edge=8 D" --set "fluid.sponge.length=5 D"
                 --set "run.stop_after_fracture=3 sqrt(D/g)")
   case $base in
-    case_*) common+=(--set "fluid.wavemaker.ramp_periods=2" --set "run.t_end=48 sqrt(D/g)"
+    case_*) common+=(--set "fluid.wavemaker.ramp_periods=2" --set "run.t_end=60 sqrt(D/g)"
                      --set "fluid.probes=[4 D, 7.5 D]") ;;
     solitary_*) common+=(--set "run.t_end=25 sqrt(D/g)" --set "fluid.probes=[4 D, 7.5 D]") ;;
     focused_*) common+=(--set "fluid.wavemaker.x_focus=10 D" --set "fluid.wavemaker.t_focus=41 sqrt(D/g)"
