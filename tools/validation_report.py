@@ -72,28 +72,40 @@ def first_fracture_time(summary):
     return t / (d / 9.81) ** 0.5 if d else None
 
 
-def first_yield(runs, name, depth, strain=0.1):
-    """(t / sqrt(D/g), x / D) of the first ice snapshot whose accumulated plastic strain reaches
-    `strain` (the paper's breaking indicator, Section 5.1.2): x is the strain-weighted centre of
-    the particles above it, from the floe's up-wave edge in that snapshot. None when none does."""
+def ice_snapshots(runs, name):
+    """Yields (time_s, x, plastic strain, sxx) of each ice snapshot in order; nothing without h5py."""
     folder = os.path.join(runs, name, "snapshots")
     try:
         import h5py
         files = sorted(f for f in os.listdir(folder) if f.startswith("ice_") and f.endswith(".h5"))
     except (OSError, ImportError):
-        return None
+        return
     for f in files:
         with h5py.File(os.path.join(folder, f), "r") as h:
-            e = h["plastic_strain"][:]
-            if e.max() < strain:
-                continue
-            x = h["x"][:]
-            t = h.attrs.get("time", h.attrs.get("t_s"))
-        hot = e >= strain
-        centre = float((x[hot] * e[hot]).sum() / e[hot].sum() - x.min())
-        t_nd = float(t) / (depth / 9.81) ** 0.5 if t is not None and depth else None
-        return t_nd, centre / depth
-    return None
+            sxx = h["sxx"][:] if "sxx" in h else None
+            yield float(h.attrs.get("time", "nan")), h["x"][:], h["plastic_strain"][:], sxx
+
+
+def first_yield(runs, name, depth, strain=0.1):
+    """The first ice snapshot whose accumulated plastic strain reaches `strain` (the paper's
+    breaking indicator, Section 5.1.2), and the largest tensile sxx in the snapshots before it.
+    Returns {"yield": (t / sqrt(D/g), x / D) or None, "peak": (t / sqrt(D/g), x / D, sxx Pa) or None};
+    x is from the floe's up-wave edge in that snapshot (for the yield: the strain-weighted centre
+    of the particles past `strain`)."""
+    result = {"yield": None, "peak": None}
+    if not depth:
+        return result
+    unit = (depth / 9.81) ** 0.5
+    for t, x, e, sxx in ice_snapshots(runs, name):
+        if e.max() >= strain:
+            hot = e >= strain
+            centre = float((x[hot] * e[hot]).sum() / e[hot].sum() - x.min())
+            result["yield"] = (t / unit, centre / depth)
+            break
+        if sxx is not None and (result["peak"] is None or sxx.max() > result["peak"][2]):
+            k = int(sxx.argmax())
+            result["peak"] = (t / unit, float(x[k] - x.min()) / depth, float(sxx[k]))
+    return result
 
 
 def run_case(runs, name):
@@ -132,12 +144,23 @@ def geometry(runs, name):
 
 
 def yield_text(runs, name, depth, experiment):
-    y = first_yield(runs, name, depth)
-    if y is None:
-        return "-"
-    t, x = y
-    err = f" ({abs(x - experiment) / experiment:.0%})" if experiment else ""
-    return f"{x:.3g}{err} at {fmt(t, 3)}"
+    """'first yield | peak tension before it' cells."""
+    r = first_yield(runs, name, depth)
+
+    def err(x):
+        return f" ({abs(x - experiment) / experiment:.0%})" if experiment else ""
+    cells = []
+    if r["yield"]:
+        t, x = r["yield"]
+        cells.append(f"{x:.3g}{err(x)} at {fmt(t, 3)}")
+    else:
+        cells.append("-")
+    if r["peak"]:
+        t, x, sxx = r["peak"]
+        cells.append(f"{x:.3g}{err(x)}, {sxx / 1e3:.3g} kPa at {fmt(t, 3)}")
+    else:
+        cells.append("-")
+    return " | ".join(cells)
 
 
 def fmt(v, digits=4):
@@ -155,8 +178,9 @@ def main():
              "## Fracture length, regular waves (Section 5.1.2, Table 2)", "",
              "| case | dx | tank | fracture length / D | experiment | error vs exp. | paper | error vs paper "
              "| first fracture t / sqrt(D/g) | first yield x / D (error vs exp.) at t / sqrt(D/g) "
+             "| peak tension before the yield: x / D (error vs exp.), sxx at t / sqrt(D/g) "
              "| pieces | wall s (legs) | status |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name in ("case_a", "case_b", "case_a_no_treatment", "case_b_no_separation"):
         s = load(a.runs, name)
         base = name.split("_no_")[0]

@@ -15,11 +15,12 @@ import numpy as np
 REPORT = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "validation_report.py")
 
 
-def write_snapshot(path, time_s, x, strain):
+def write_snapshot(path, time_s, x, strain, sxx):
     with h5py.File(path, "w") as h:
         h.attrs["time"] = time_s
         h["x"] = np.asarray(x, dtype=float)
         h["plastic_strain"] = np.asarray(strain, dtype=float)
+        h["sxx"] = np.asarray(sxx, dtype=float)
 
 
 class ValidationReport(unittest.TestCase):
@@ -37,10 +38,13 @@ class ValidationReport(unittest.TestCase):
             f.write("100\n200\n")
         # Floe from x = 3.2 m; yield first in the second snapshot, at 3.2 + 0.6 and 3.2 + 0.7 m
         # with strains 0.1 and 0.3: weighted centre 0.675 m = 1.6875 D from the edge, t = 1 s.
+        # The largest tension before it is 20 kPa at 3.5 m (0.75 D) at t = 0.5 s; the larger
+        # stresses at and after the yield do not count.
         x = [3.2, 3.5, 3.8, 3.9, 4.7]
-        write_snapshot(os.path.join(a, "snapshots", "ice_000000.h5"), 0.5, x, [0, 0.05, 0.09, 0, 0])
-        write_snapshot(os.path.join(a, "snapshots", "ice_000001.h5"), 1.0, x, [0, 0.05, 0.1, 0.3, 0])
-        write_snapshot(os.path.join(a, "snapshots", "ice_000002.h5"), 1.5, x, [0.9, 0.9, 0.9, 0.9, 0.9])
+        snap = os.path.join(a, "snapshots")
+        write_snapshot(os.path.join(snap, "ice_000000.h5"), 0.5, x, [0, 0.05, 0.09, 0, 0], [1e3, 2e4, -3e4, 5e3, 0])
+        write_snapshot(os.path.join(snap, "ice_000001.h5"), 1.0, x, [0, 0.05, 0.1, 0.3, 0], [0, 0, 4e4, 0, 0])
+        write_snapshot(os.path.join(snap, "ice_000002.h5"), 1.5, x, [0.9] * 5, [5e4] * 5)
         b = os.path.join(runs, "case_b")
         os.makedirs(b)
         with open(os.path.join(b, "timeseries.csv"), "w") as f:
@@ -69,8 +73,12 @@ class ValidationReport(unittest.TestCase):
         # 1.6875 D, 3.8% from 1.625; t = 1 s = 4.952 sqrt(D/g)
         self.assertEqual(self.row("case_a")[9], "1.69 (4%) at 4.95")
 
+    def test_peak_tension_before_the_yield(self):
+        # 0.75 D is 54% short of 1.625; t = 0.5 s = 2.476 sqrt(D/g)
+        self.assertEqual(self.row("case_a")[10], "0.75 (54%), 20 kPa at 2.48")
+
     def test_legs_are_summed(self):
-        self.assertEqual(self.row("case_a")[11], "300 (2)")
+        self.assertEqual(self.row("case_a")[12], "300 (2)")
 
     def test_run_in_progress_and_runs_missing(self):
         self.assertIn("in progress: t = 9.9 sqrt(D/g), macro step 200", self.row("case_b")[-1])
