@@ -12,7 +12,8 @@ import unittest
 import h5py
 import numpy as np
 
-REPORT = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "validation_report.py")
+TOOLS = os.path.join(os.path.dirname(__file__), "..", "..", "tools")
+REPORT = os.path.join(TOOLS, "validation_report.py")
 
 
 def write_snapshot(path, time_s, x, strain, sxx):
@@ -21,6 +22,7 @@ def write_snapshot(path, time_s, x, strain, sxx):
         h["x"] = np.asarray(x, dtype=float)
         h["plastic_strain"] = np.asarray(strain, dtype=float)
         h["sxx"] = np.asarray(sxx, dtype=float)
+        h["y"] = np.asarray([0.0, 0.01, 0.0, 0.01, 0.0][: len(x)], dtype=float)
 
 
 class ValidationReport(unittest.TestCase):
@@ -83,6 +85,27 @@ class ValidationReport(unittest.TestCase):
     def test_run_in_progress_and_runs_missing(self):
         self.assertIn("in progress: t = 9.9 sqrt(D/g), macro step 200", self.row("case_b")[-1])
         self.assertEqual(self.row("case_a_no_treatment")[-1], "not run")
+
+
+class IceStressProfile(ValidationReport):
+    """tools/ice_stress_profile.py on the same synthetic run."""
+
+    def test_largest_bending_stress_and_where(self):
+        out = subprocess.run([sys.executable, os.path.join(TOOLS, "ice_stress_profile.py"),
+                              os.path.join(self.runs, "case_a"), "--to", "3", "--bin", "0.4"],
+                             check=True, capture_output=True, text=True).stdout.splitlines()
+        self.assertEqual(len(out), 2, out)  # the header and the t = 2.48 snapshot only
+        fields = out[1].split()
+        # |sxx| = 30 kPa at x = 3.8 m: 0.6 m = 1.5 D from the edge, the lower particle (y = 0)
+        self.assertEqual(fields[:5], ["2.48", "30.0", "1.50", "bot", "0.09"])
+        # bins of 0.4 D: 0 D holds 1 kPa, 0.75 D 20, 1.5 D 30, 1.75 D 5, 3.75 D 0
+        self.assertEqual(fields[6:], ["1", "20", "0", "30", "5", "0", "0", "0", "0", "0"])
+
+    def test_a_folder_without_a_case_is_refused_by_name(self):
+        r = subprocess.run([sys.executable, os.path.join(TOOLS, "ice_stress_profile.py"), self.runs],
+                           capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("case.yaml has no units: D", r.stderr)
 
 
 if __name__ == "__main__":
