@@ -25,7 +25,7 @@ def write_snapshot(path, time_s, x, strain, sxx):
         h["y"] = np.asarray([0.0, 0.01, 0.0, 0.01, 0.0][: len(x)], dtype=float)
 
 
-class ValidationReport(unittest.TestCase):
+class SyntheticRuns(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
         runs = self.runs = self.tmp.name
@@ -64,6 +64,9 @@ class ValidationReport(unittest.TestCase):
         self.assertEqual(len(rows), 1, self.text)
         return [c.strip() for c in rows[0].strip("|").split("|")]
 
+
+
+class ValidationReport(SyntheticRuns):
     def test_errors_against_experiment_and_paper(self):
         r = self.row("case_a")
         self.assertEqual(r[1:4], ["D/80", "18 D", "1.7"])
@@ -87,7 +90,7 @@ class ValidationReport(unittest.TestCase):
         self.assertEqual(self.row("case_a_no_treatment")[-1], "not run")
 
 
-class IceStressProfile(ValidationReport):
+class IceStressProfile(SyntheticRuns):
     """tools/ice_stress_profile.py on the same synthetic run."""
 
     def test_largest_bending_stress_and_where(self):
