@@ -47,7 +47,8 @@ reduced_sets() {  # run name -> the reduced profile's --set arguments
   local base=${1%_no_*}
   local common=(--set "fluid.tank.length=21 D" --set "fluid.water.length=21 D"
                 --set "ice.floe.left_edge=8 D" --set "fluid.sponge.length=5 D"
-                --set "run.stop_after_fracture=3 sqrt(D/g)")
+                --set "run.stop_after_fracture=3 sqrt(D/g)"
+                --set "run.keep_checkpoints_every=10000")  # branch points, about 3 sqrt(D/g) apart
   case $base in
     case_*) common+=(--set "fluid.wavemaker.ramp_periods=2" --set "run.t_end=60 sqrt(D/g)"
                      --set "fluid.probes=[4 D, 7.5 D]") ;;

@@ -69,6 +69,11 @@ RunSettings read_run(const config::Section& root) {
   r.subiteration_tolerance = run.positive("subiteration_tolerance", 1e-3);
   r.checkpoint_every = run.integer("checkpoint_every", 0);
   if (r.checkpoint_every < 0) run.fail("checkpoint_every", "expected 0 (off) or a positive number of macro steps");
+  r.keep_checkpoints_every = run.integer("keep_checkpoints_every", 0);
+  if (r.keep_checkpoints_every < 0 ||
+      (r.keep_checkpoints_every > 0 && r.checkpoint_every > 0 && r.keep_checkpoints_every % r.checkpoint_every != 0))
+    run.fail("keep_checkpoints_every", "expected 0 (keep only the latest) or a multiple of checkpoint_every (" +
+                                           std::to_string(r.checkpoint_every) + ")");
   r.max_substeps = run.integer("max_substeps", 1000);
   if (r.max_substeps < 1) run.fail("max_substeps", "expected a positive integer");
   r.frozen_force_crossings = run.non_negative("frozen_force_crossings", r.frozen_force_crossings);

@@ -122,11 +122,16 @@ std::filesystem::path checkpoint_folder(const std::filesystem::path& out_dir, st
   return out_dir / "checkpoint" / name;
 }
 
-void mark_latest_checkpoint(const std::filesystem::path& out_dir, const std::filesystem::path& folder) {
+void mark_latest_checkpoint(const std::filesystem::path& out_dir, const std::filesystem::path& folder,
+                            long keep_every) {
   const auto previous = latest_checkpoint(out_dir);
   write_file_atomically(out_dir / "checkpoint" / "latest", folder.filename().string() + "\n");
+  if (previous.empty() || previous == folder) return;
+  unsigned long long step = 0;
+  const bool numbered = std::sscanf(previous.filename().string().c_str(), "step_%llu", &step) == 1;
+  if (keep_every > 0 && numbered && step % static_cast<unsigned long long>(keep_every) == 0) return;
   std::error_code ec;
-  if (!previous.empty() && previous != folder) std::filesystem::remove_all(previous, ec);
+  std::filesystem::remove_all(previous, ec);
 }
 
 std::filesystem::path latest_checkpoint(const std::filesystem::path& out_dir) {

@@ -319,7 +319,7 @@ void Run::checkpoint() {
   c.next_output_s = next_output_s_;
   save_coordinator_checkpoint(folder / "coordinator.bin", c);
   write_file_atomically(folder / "case.yaml", case_.text);
-  mark_latest_checkpoint(out_, folder);
+  mark_latest_checkpoint(out_, folder, case_.run.keep_checkpoints_every);
   last_checkpoint_ = folder.string() + " (macro step " + std::to_string(state_.macro_step) + ")";
 }
 

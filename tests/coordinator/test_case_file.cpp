@@ -58,6 +58,14 @@ TEST(CaseFile, TimeoutMustExceedHeartbeats) {
   EXPECT_NE(e.find("run.timeout_ms"), std::string::npos) << e;
 }
 
+TEST(CaseFile, KeptCheckpointsMustFallOnCheckpointSteps) {
+  const std::string e = error_of("run: {t_end: 1, checkpoint_every: 100, keep_checkpoints_every: 250}\n" + kFluid);
+  EXPECT_NE(e.find("run.keep_checkpoints_every"), std::string::npos) << e;
+  EXPECT_NE(e.find("multiple of checkpoint_every (100)"), std::string::npos) << e;
+  EXPECT_NE(error_of("run: {t_end: 1, keep_checkpoints_every: -1}\n" + kFluid).find("run.keep_checkpoints_every"),
+            std::string::npos);
+}
+
 TEST(CaseFile, OverridesApplyAndChangeTheHash) {
   const std::string file = std::string(FLOE_SOURCE_DIR) + "/cases/validation/floating_floe.yaml";
   const auto a = load_case(file, {});

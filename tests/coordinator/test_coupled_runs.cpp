@@ -80,6 +80,25 @@ TEST(CoupledRun, StopAndResumeIsExact) {
   fs::remove_all(b);
 }
 
+// Checkpoints at multiples of keep_checkpoints_every stay; a copy of the run pointed at one of
+// them (checkpoint/latest) and resumed is a branch that repeats the original's bits.
+TEST(CoupledRun, KeptCheckpointBranchesRepeatTheRun) {
+  const fs::path a = scratch("kept"), b = scratch("branch");
+  const std::string keep = kSmall + " --set run.checkpoint_every=10 --set run.keep_checkpoints_every=20";
+  ASSERT_EQ(run("run " + kCase + " --out " + a.string() + keep + " --stop-after 50 --in-process", a.string() + ".log"), 0)
+      << slurp(a.string() + ".log");
+  for (int step : {20, 40, 50}) EXPECT_TRUE(fs::exists(checkpoint_at(a, step) / "fluid.bin")) << step;
+  for (int step : {10, 30}) EXPECT_FALSE(fs::exists(checkpoint_at(a, step))) << step << " should have been removed";
+  fs::copy(a, b, fs::copy_options::recursive);
+  std::ofstream(b / "checkpoint" / "latest") << "step_00000020\n";
+  ASSERT_EQ(run("run --resume " + b.string() + " --stop-after 20 --in-process --no-progress --no-plots", b.string() + ".log"),
+            0)
+      << slurp(b.string() + ".log");
+  expect_same_checkpoints(a, b, 40, " in the branch resumed from step 20");
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 // The subiterated schedule repeats each macro step from the services' saved state: the
 // multi-process run, the in-process run and a run stopped and resumed still give the same bits.
 TEST(CoupledRun, SubiteratedScheduleIsExactAcrossProcessesAndResume) {

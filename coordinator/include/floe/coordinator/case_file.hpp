@@ -31,6 +31,7 @@ struct RunSettings {
   double output_interval_s = 0.0;   // particle snapshots
   ScheduleKind schedule = ScheduleKind::serial_frozen_force;
   long checkpoint_every = 0;        // macro steps; 0: only at the end
+  long keep_checkpoints_every = 0;  // keep the checkpoints at multiples of this; 0: the latest only
   long max_substeps = 1000;         // cap of n
   // n dt_I <= frozen_force_crossings x th / q_I (the ice's reply); 0: off (docs/coupling.md)
   double frozen_force_crossings = 1.5;

@@ -27,7 +27,11 @@ CoordinatorCheckpoint load_coordinator_checkpoint(const std::filesystem::path& f
 
 // checkpoint/step_NNNNNNNN/ folders with checkpoint/latest naming the newest complete one.
 std::filesystem::path checkpoint_folder(const std::filesystem::path& out_dir, std::uint64_t step);
-void mark_latest_checkpoint(const std::filesystem::path& out_dir, const std::filesystem::path& folder);
+// The previous latest is removed unless keep_every > 0 and its macro step is a multiple of it
+// (kept checkpoints let a run be branched: copy the folder, name the step in checkpoint/latest,
+// --resume the copy).
+void mark_latest_checkpoint(const std::filesystem::path& out_dir, const std::filesystem::path& folder,
+                            long keep_every = 0);
 std::filesystem::path latest_checkpoint(const std::filesystem::path& out_dir);  // empty if none
 
 }  // namespace floe::coordinator
