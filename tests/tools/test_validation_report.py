@@ -47,6 +47,11 @@ class SyntheticRuns(unittest.TestCase):
         write_snapshot(os.path.join(snap, "ice_000000.h5"), 0.5, x, [0, 0.05, 0.09, 0, 0], [1e3, 2e4, -3e4, 5e3, 0])
         write_snapshot(os.path.join(snap, "ice_000001.h5"), 1.0, x, [0, 0.05, 0.1, 0.3, 0], [0, 0, 4e4, 0, 0])
         write_snapshot(os.path.join(snap, "ice_000002.h5"), 1.5, x, [0.9] * 5, [5e4] * 5)
+        c = os.path.join(runs, "case_b_no_separation")
+        os.makedirs(c)
+        with open(os.path.join(c, "summary.json"), "w") as f:
+            json.dump({"status": "completed", "depth_m": 0.4, "fracture_length_over_D": None, "pieces": 1,
+                       "t_end_nd": 58.0001}, f)
         b = os.path.join(runs, "case_b")
         os.makedirs(b)
         with open(os.path.join(b, "timeseries.csv"), "w") as f:
@@ -88,6 +93,11 @@ class ValidationReport(SyntheticRuns):
     def test_run_in_progress_and_runs_missing(self):
         self.assertIn("in progress: t = 9.9 sqrt(D/g), macro step 200", self.row("case_b")[-1])
         self.assertEqual(self.row("case_a_no_treatment")[-1], "not run")
+
+    def test_a_run_that_ended_unbroken_says_how_far_it_got(self):
+        r = self.row("case_b_no_separation")
+        self.assertEqual(r[3], "-")
+        self.assertEqual(r[-1], "completed to t = 58 sqrt(D/g), no piece boundary")
 
 
 class IceStressProfile(SyntheticRuns):
