@@ -248,10 +248,15 @@ Clock::time_point ServiceBus::next_duty() const {
 
 void ServiceBus::keeper_loop() {
   std::unique_lock<std::mutex> lock(mutex_);
+  const milliseconds heartbeat{options_.heartbeat_ms};
+  // On duty, look at the socket at least this often, so a Shutdown arriving mid-handler is
+  // acknowledged promptly (the old bus thread answered it at once).
+  const milliseconds duty_slice = std::min(heartbeat, milliseconds{100});
   while (!stop_) {
-    // Idle keepers sleep a heartbeat at a time: serve() never has to wake one.
     const bool on_duty = busy_ && !shutdown_seen_ && !link_down_;
-    wake_.wait_until(lock, on_duty ? next_duty() : Clock::now() + milliseconds{options_.heartbeat_ms});
+    const auto now = Clock::now();
+    keeper_wake_at_ = on_duty ? std::min(next_duty(), now + duty_slice) : now + heartbeat;
+    wake_.wait_until(lock, keeper_wake_at_);
     if (!stop_ && busy_) tend_socket();
   }
 }
@@ -318,9 +323,16 @@ v1::Envelope ServiceBus::answer(const Handler& handler, const v1::Envelope& requ
 
 void ServiceBus::set_busy(bool busy) {
   // The mutex hands the socket over (and is the memory barrier ZeroMQ asks for when a socket
-  // changes threads). No notify: the keeper finds out at its next wake-up.
-  std::lock_guard<std::mutex> lock(mutex_);
-  busy_ = busy;
+  // changes threads). An idle keeper sleeps a heartbeat at a time; it is woken only when its
+  // next wake-up would come after a duty falls due (a Heartbeat, or the liveness check), which
+  // a request path that sent its last reply moments ago almost never needs.
+  bool wake = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    busy_ = busy;
+    wake = busy && !shutdown_seen_ && !link_down_ && next_duty() < keeper_wake_at_;
+  }
+  if (wake) wake_.notify_one();
 }
 
 void ServiceBus::stop_keeper() {

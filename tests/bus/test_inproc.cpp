@@ -122,6 +122,31 @@ TEST(Inproc, HeartbeatsFlowWhileTheHandlerComputesLongerThanTheTimeout) {
   EXPECT_EQ(fluid.outcome, "shutdown: done");
 }
 
+// A timeout of only 1.125 heartbeats: a Heartbeat must leave within a heartbeat of the last
+// frame even when a long handler starts just before one falls due (the keeper is woken for
+// it), so no request here may end in PeerLost whatever the phase between requests.
+TEST(Inproc, HeartbeatsStayOnTimeWhenALongHandlerStartsJustBeforeOneIsDue) {
+  zmq::context_t context;
+  const std::string endpoint = unique_inproc("phase");
+  bus::CoordinatorBus coordinator(context, endpoint, quiet(400, 450));
+  ThreadService fluid(context, endpoint, v1::FLUID);
+  coordinator.accept({v1::FLUID}, "", "", "run-3b", bus::Clock::now() + 5s);
+  std::uint64_t step = 1;
+  for (auto pause : {0ms, 150ms, 300ms, 370ms, 385ms, 395ms}) {
+    // The coordinator keeps its own heartbeats on time while it waits, so only the service's
+    // timing is under test.
+    for (const auto until = bus::Clock::now() + pause; bus::Clock::now() < until;) {
+      coordinator.keep_alive();
+      std::this_thread::sleep_for(5ms);
+    }
+    EXPECT_TRUE(coordinator.request(v1::FLUID, bus::testing::fluid_step(0.5, 5, step++), 5s).has_ice_step_reply())
+        << "after a pause of " << pause.count() << " ms";
+  }
+  coordinator.shutdown("done");
+  fluid.thread.join();
+  EXPECT_EQ(fluid.outcome, "shutdown: done");
+}
+
 TEST(Inproc, ServiceErrorsRaiseRemoteErrorAndServingContinues) {
   zmq::context_t context;
   const std::string endpoint = unique_inproc("errors");

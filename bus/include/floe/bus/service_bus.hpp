@@ -5,9 +5,10 @@
 // The caller's thread owns the socket while it waits for a request, and receives, checks and
 // answers frames itself, so a request reaches the handler and its reply leaves with no thread
 // hop beyond ZeroMQ's own I/O thread. While the handler computes (and between connect() and
-// serve()) a keeper thread takes the socket over under a mutex: it wakes once per heartbeat,
-// sends Heartbeat, reads what arrived (queueing requests and Shutdown for the caller) and
-// checks the coordinator's liveness. Frames that fail the checks (too large, unparsable, wrong version, seq
+// serve()) a keeper thread takes the socket over under a mutex: it wakes when a Heartbeat or
+// the liveness check falls due (and at least every 100 ms), sends Heartbeat, reads what
+// arrived (queueing requests, acknowledging Shutdown at once) and checks the coordinator's
+// liveness. Frames that fail the checks (too large, unparsable, wrong version, seq
 // repeated or skipped, empty body) get an Error reply and are dropped (and logged); the
 // bus keeps serving. Error frames from the coordinator are logged and not answered.
 
@@ -90,6 +91,7 @@ class ServiceBus {
   std::condition_variable wake_;
   bool busy_ = false;
   bool stop_ = false;
+  Clock::time_point keeper_wake_at_;  // when the keeper next looks (it sets this under mutex_)
   std::thread keeper_;
 };
 
