@@ -118,9 +118,13 @@ def run_case(runs, name):
         return None
 
 
+def depth_of(case):
+    """units: D of a case dict, or None."""
+    return float(((case or {}).get("units") or {}).get("D", 0) or 0) or None
+
+
 def case_depth(runs, name):
-    case = run_case(runs, name) or {}
-    return float((case.get("units") or {}).get("D", 0) or 0) or None
+    return depth_of(run_case(runs, name))
 
 
 def geometry(runs, name):
@@ -128,7 +132,7 @@ def geometry(runs, name):
     case = run_case(runs, name)
     if case is None:
         return None, None
-    depth = case_depth(runs, name)
+    depth = depth_of(case)
     fluid = case.get("fluid") or {}
 
     def over_d(v):

@@ -141,14 +141,18 @@ void ServiceBus::send_frame(v1::Envelope& envelope) {
   last_sent_ = Clock::now();
 }
 
+void ServiceBus::send_status(v1::Envelope& envelope) {
+  envelope.mutable_header()->set_macro_step(macro_step_);
+  envelope.mutable_header()->set_sim_time(sim_time_);
+  send_frame(envelope);
+}
+
 void ServiceBus::send_error(v1::ErrorCode code, const std::string& why) {
   log("frame from coordinator: " + v1::ErrorCode_Name(code) + ": " + why);
   v1::Envelope error;
   error.mutable_error()->set_code(code);
   error.mutable_error()->set_message(why);
-  error.mutable_header()->set_macro_step(macro_step_);
-  error.mutable_header()->set_sim_time(sim_time_);
-  send_frame(error);
+  send_status(error);
 }
 
 void ServiceBus::drain_incoming() {
@@ -183,9 +187,7 @@ void ServiceBus::drain_incoming() {
       case v1::Envelope::kShutdown: {
         v1::Envelope ack;
         ack.mutable_shutdown_ack();
-        ack.mutable_header()->set_macro_step(macro_step_);
-        ack.mutable_header()->set_sim_time(sim_time_);
-        send_frame(ack);
+        send_status(ack);
         event.kind = Event::Kind::shutdown;
         event.text = envelope.shutdown().reason();
         shutdown_seen_ = true;  // nothing after Shutdown is read or answered
@@ -208,9 +210,7 @@ void ServiceBus::keep_link() {
   if (now - last_sent_ >= milliseconds{options_.heartbeat_ms}) {
     v1::Envelope beat;
     beat.mutable_heartbeat();
-    beat.mutable_header()->set_macro_step(macro_step_);
-    beat.mutable_header()->set_sim_time(sim_time_);
-    send_frame(beat);
+    send_status(beat);
   }
   const auto silent = std::chrono::duration_cast<milliseconds>(now - last_seen_);
   if (silent > milliseconds{options_.timeout_ms}) {
@@ -232,8 +232,12 @@ void ServiceBus::link_lost(const std::string& what, milliseconds silent) {
   queue_.push_back(std::move(event));
 }
 
-void ServiceBus::tend_socket() {
+void ServiceBus::tend_socket(milliseconds wait) {
   try {
+    if (wait > milliseconds{0}) {
+      zmq::pollitem_t item{static_cast<void*>(dealer_), 0, ZMQ_POLLIN, 0};
+      detail::poll(&item, 1, wait);
+    }
     drain_incoming();
     keep_link();
   } catch (const std::exception& e) {
@@ -266,16 +270,9 @@ std::string ServiceBus::serve(const Handler& handler) {
   set_busy(false);
   for (;;) {
     if (queue_.empty()) {
-      const auto wait = std::clamp(
+      tend_socket(std::clamp(
           std::chrono::duration_cast<milliseconds>(next_duty() - Clock::now()) + milliseconds{1}, milliseconds{0},
-          milliseconds{options_.heartbeat_ms});
-      zmq::pollitem_t item{static_cast<void*>(dealer_), 0, ZMQ_POLLIN, 0};
-      try {
-        detail::poll(&item, 1, wait);
-      } catch (const std::exception& e) {
-        link_lost(std::string("service bus failed: ") + e.what(), milliseconds{0});
-      }
-      tend_socket();
+          milliseconds{options_.heartbeat_ms}));
       continue;
     }
     Event event = std::move(queue_.front());

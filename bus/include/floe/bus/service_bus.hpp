@@ -59,11 +59,14 @@ class ServiceBus {
   // These run on whichever thread owns the socket (the caller when !busy_, else the keeper
   // holding mutex_); queue_ and the link state below belong to the socket's owner.
   void send_frame(floe::v1::Envelope& envelope);
+  void send_status(floe::v1::Envelope& envelope);  // a frame of ours: header at the last step seen
   void send_error(floe::v1::ErrorCode code, const std::string& why);
   void drain_incoming();  // reads every waiting frame; queues requests and Shutdown
   void keep_link();       // Heartbeat when due; queues `lost` when the coordinator went silent
   void link_lost(const std::string& what, std::chrono::milliseconds silent);
-  void tend_socket();     // drain_incoming + keep_link, a failing socket queued as `lost`
+  // Waits up to `wait` for a frame, then drain_incoming + keep_link; a failing socket is
+  // queued as `lost`.
+  void tend_socket(std::chrono::milliseconds wait = std::chrono::milliseconds{0});
   Clock::time_point next_duty() const;
   floe::v1::Envelope answer(const Handler& handler, const floe::v1::Envelope& request) const;
   void set_busy(bool busy);
