@@ -1,6 +1,7 @@
 #include "floe/coupling/interface.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "floe/coupling/dummy_particle.hpp"
@@ -50,6 +51,9 @@ void Interface::set_ice(const IceState& ice) {
   vx_dum_.assign(ice_.size(), 0.0);
   vy_dum_.assign(ice_.size(), 0.0);
   gain_.assign(ice_.size(), 0.0);
+  gap2_.assign(ice_.size(), INFINITY);
+  p_at_gap_.assign(ice_.size(), 0.0);
+  p_max_.assign(ice_.size(), -INFINITY);
 }
 
 void Interface::prepare(const FluidView& fluid) {
@@ -66,8 +70,14 @@ void Interface::prepare(const FluidView& fluid) {
     const Vec2 vb{ice_.vx[i], ice_.vy[i]};
     double wsum = 0.0, psum = 0.0, lever_x = 0.0, lever_y = 0.0;
     double vsum_x = 0.0, vsum_y = 0.0;
+    double gap2 = INFINITY, p_at_gap = 0.0, p_max = -INFINITY;
     fluid.grid->for_each_near(xi.x, xi.y, support, [&](std::uint32_t f, double, double, double r2) {
       const Vec2 xf{fluid.x[f], fluid.y[f]};
+      if (r2 < gap2) {
+        gap2 = r2;
+        p_at_gap = fluid.p[f];
+      }
+      p_max = std::max(p_max, fluid.p[f]);
       const double w = kernel_.value(std::sqrt(r2));
       wsum += w;
       psum += fluid.p[f] * w;
@@ -104,6 +114,9 @@ void Interface::prepare(const FluidView& fluid) {
       vsum_x += ((1.0 + d) * vb.x - d * fluid.vx[f]) * w;
       vsum_y += ((1.0 + d) * vb.y - d * fluid.vy[f]) * w;
     });
+    gap2_[i] = gap2;
+    p_at_gap_[i] = p_at_gap;
+    p_max_[i] = p_max;
     if (wsum > 0.0) {
       if (params_.no_slip) {
         vx_dum_[i] = vsum_x / wsum;
@@ -154,6 +167,24 @@ void Interface::prepare(const FluidView& fluid) {
       vy_dum_[i] = vb.y;
     }
   }
+}
+
+InterfaceStats Interface::stats() const {
+  InterfaceStats s;
+  double gap2 = INFINITY, p_max = -INFINITY, p_dum_max = -INFINITY;
+  for (std::size_t i = 0; i < gap2_.size(); ++i) {
+    if (gap2_[i] < gap2) {
+      gap2 = gap2_[i];
+      s.fluid_pressure_at_min_gap = p_at_gap_[i];
+    }
+    p_max = std::max(p_max, p_max_[i]);
+    if (std::isfinite(gap2_[i])) p_dum_max = std::max(p_dum_max, p_dum_[i]);
+  }
+  if (!std::isfinite(gap2)) return s;
+  s.min_gap = std::sqrt(gap2);
+  s.max_fluid_pressure = p_max;
+  s.max_dummy_pressure = p_dum_max;
+  return s;
 }
 
 namespace {

@@ -77,6 +77,13 @@ class FluidAdapter final : public service_kit::SolverAdapter {
     add(*r, "potential_energy_J", e.potential);
     add(*r, "total_energy_J", e.total());
     add(*r, "piston_x_m", solver_.piston().x);
+    if (solver_.has_ice()) {
+      const auto s = solver_.interface_stats();
+      add(*r, "ice_gap_min_over_dx", s.min_gap / solver_.config().dx);
+      add(*r, "ice_gap_min_fluid_pressure_Pa", s.fluid_pressure_at_min_gap);
+      add(*r, "near_ice_fluid_pressure_max_Pa", s.max_fluid_pressure);
+      add(*r, "dummy_pressure_max_Pa", s.max_dummy_pressure);
+    }
   }
 
   std::string snapshot(const std::string& out_dir, unsigned index) override {

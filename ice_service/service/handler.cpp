@@ -151,6 +151,8 @@ class IceAdapter final : public service_kit::SolverAdapter {
     add(*r, "strain_energy_J", t.strain_energy);
     add(*r, "momentum_x", t.momentum_x);
     add(*r, "momentum_y", t.momentum_y);
+    add(*r, "max_principal_stress_Pa", t.max_principal_stress);
+    add(*r, "max_principal_stress_x_m", t.max_principal_stress_x);
   }
 
   std::string snapshot(const std::string& out_dir, unsigned index) override {

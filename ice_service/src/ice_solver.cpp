@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -387,7 +388,14 @@ void IceSolver::check_state() const {
 IceTotals IceSolver::totals() const {
   IceTotals t;
   const double G = dp_.shear_modulus, K = dp_.bulk_modulus;
+  t.max_principal_stress = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < size(); ++i) {
+    const double centre = 0.5 * (sxx_[i] + syy_[i]), half_diff = 0.5 * (sxx_[i] - syy_[i]);
+    const double sigma1 = centre + std::sqrt(half_diff * half_diff + sxy_[i] * sxy_[i]);
+    if (sigma1 > t.max_principal_stress) {
+      t.max_principal_stress = sigma1;
+      t.max_principal_stress_x = x_[i];
+    }
     const double m = mass_[i];
     t.kinetic_energy += 0.5 * m * (vx_[i] * vx_[i] + vy_[i] * vy_[i]);
     const Stress s = stress(i);
@@ -397,6 +405,7 @@ IceTotals IceSolver::totals() const {
     t.momentum_y += m * vy_[i];
     t.angular_momentum += m * (x_[i] * vy_[i] - y_[i] * vx_[i]);
   }
+  if (size() == 0) t.max_principal_stress = 0.0;
   return t;
 }
 

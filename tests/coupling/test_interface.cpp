@@ -267,3 +267,34 @@ TEST(DummyPressure, SolvedAccelerationSatisfiesEq32AndEq39Together) {
 }
 
 }  // namespace
+
+namespace {
+// Two ice particles under a row of fluid; one fluid particle has come within dx/4 of the ice
+// with a pressure spike. stats() must find that pair, its pressure, and the largest pressures.
+TEST(InterfaceStats, FindTheClosestApproachAndThePressureThere) {
+  const double h = 0.013, dx = 0.01;
+  Fluid fl;
+  for (int a = -3; a <= 3; ++a) fl.add(a * dx, dx, 200.0 + a, 1000.0, 0.1);
+  fl.add(0.3 * dx, 0.25 * dx, 8000.0, 1010.0, 0.1);  // the close one
+  fl.add(5 * dx, 5 * dx, 9e9, 1000.0, 0.1);           // far from the ice: must not count
+  fl.grid = sph::CellGrid(2 * h);
+  fl.grid.build(fl.x, fl.y);
+  coupling::IceState ice;
+  ice.resize(2);
+  for (int i = 0; i < 2; ++i) {
+    ice.id[i] = i; ice.x[i] = i * dx; ice.y[i] = 0.0;
+    ice.rho[i] = 890.0; ice.mass[i] = 0.089; ice.volume[i] = 1e-4;
+  }
+  coupling::Interface itf(params(h, dx, DummyPressureModel::zhang_eq32));
+  itf.set_ice(ice);
+  EXPECT_EQ(itf.stats().min_gap, 0.0);  // nothing prepared yet: zeros, not infinities
+  itf.prepare(fl.view());
+  const auto s = itf.stats();
+  EXPECT_NEAR(s.min_gap, std::hypot(0.3 * dx, 0.25 * dx), 1e-15);
+  EXPECT_EQ(s.fluid_pressure_at_min_gap, 8000.0);
+  EXPECT_EQ(s.max_fluid_pressure, 8000.0);
+  const auto p = itf.dummy_pressure();
+  EXPECT_EQ(s.max_dummy_pressure, std::max(p[0], p[1]));
+  EXPECT_GT(s.max_dummy_pressure, 200.0);
+}
+}  // namespace

@@ -336,6 +336,21 @@ TEST(IceUnit, PiecesAfterACut) {
   EXPECT_EQ(piece[s.size() - 1], static_cast<std::int64_t>(right));
 }
 
+// The largest principal stress is the in-plane sigma_1 = c + sqrt(d^2 + sxy^2), tension positive;
+// a pure shear of 10 kPa is a 10 kPa tension at 45 degrees and beats a 7 kPa uniaxial tension.
+TEST(IceUnit, TotalsReportTheLargestPrincipalStressAndWhere) {
+  IceSolver s(small_block(0.2, 0.05));
+  for (std::size_t i = 0; i < s.size(); ++i) s.set_stress(i, {-1.0e3, -2.0e3, 0.0, -1.0e3});
+  s.set_stress(3, {7.0e3, 0.0, 0.0, 0.0});
+  s.set_stress(17, {0.0, 0.0, 1.0e4, 0.0});
+  const IceTotals t = s.totals();
+  EXPECT_NEAR(t.max_principal_stress, 1.0e4, 1e-9);
+  EXPECT_EQ(t.max_principal_stress_x, s.x()[17]);
+  s.set_stress(17, {0.0, 0.0, 0.0, 0.0});
+  EXPECT_NEAR(s.totals().max_principal_stress, 7.0e3, 1e-9);
+  EXPECT_EQ(s.totals().max_principal_stress_x, s.x()[3]);
+}
+
 // --- conservation ----------------------------------------------------------------------------
 // No external force, no gravity, no clamps: linear momentum is conserved to round-off (the pair
 // terms are antisymmetric) and angular momentum to the small error of SPH's non-symmetric

@@ -51,6 +51,16 @@ struct InterfaceParams {
   bool solve_acceleration = true;
 };
 
+// What prepare() saw at the interface: how close the fluid came to the ice and the pressures
+// there. A fluid particle a fraction of dx from the ice is where a weakly compressible pressure
+// spike starts (docs/validation-notes.md).
+struct InterfaceStats {
+  double min_gap = 0.0;                 // smallest fluid-ice particle distance [m]
+  double fluid_pressure_at_min_gap = 0.0;  // pressure of that fluid particle [Pa]
+  double max_fluid_pressure = 0.0;      // largest pressure of a fluid particle in an ice support
+  double max_dummy_pressure = 0.0;      // largest dummy pressure (Eq. 32 or 37)
+};
+
 class Interface {
  public:
   explicit Interface(InterfaceParams params);
@@ -84,6 +94,8 @@ class Interface {
   std::span<const double> lagged_gain() const { return gain_; }
   std::span<const double> dummy_vy() const { return vy_dum_; }
   const sph::CellGrid& ice_grid() const { return ice_grid_; }
+  // Reduced from the last prepare() in ice order (deterministic); zeros with no fluid near.
+  InterfaceStats stats() const;
 
  private:
   InterfaceParams params_;
@@ -91,6 +103,9 @@ class Interface {
   IceState ice_;
   sph::CellGrid ice_grid_;
   std::vector<double> p_dum_, vx_dum_, vy_dum_, gain_;
+  // Per ice particle, from prepare(): nearest fluid distance^2, that fluid's pressure, the
+  // largest fluid pressure in the support.
+  std::vector<double> gap2_, p_at_gap_, p_max_;
 };
 
 }  // namespace floe::coupling

@@ -94,6 +94,8 @@ class FluidSolver {
   bool has_ice() const { return interface_ != nullptr && ice_present_; }
   // Eq. 19 force on each ice particle from the latest evaluation (aligned with the ice ids).
   const std::vector<double>& coupling_force_x() const { return ice_fx_; }
+  // The interface's closest approach and pressures at the last evaluation (has_ice() only).
+  coupling::InterfaceStats interface_stats() const { return interface_->stats(); }
   const std::vector<double>& coupling_force_y() const { return ice_fy_; }
   // Fluid positions within 1.5 dx + 2h of any ice particle (separation test, Section 4.6).
   const std::vector<double>& fluid_points_near_ice_x() const { return near_x_; }

@@ -54,6 +54,10 @@ struct IceTotals {
   double strain_energy = 0.0;   // elastic, from the stress: s:s/(4G) + I_1^2/(2K) per volume
   double momentum_x = 0.0, momentum_y = 0.0;
   double angular_momentum = 0.0;  // about the origin
+  // The largest in-plane principal stress over the particles (tension positive) and the x of
+  // the particle that carries it: where the floe is closest to a tensile break.
+  double max_principal_stress = 0.0;
+  double max_principal_stress_x = 0.0;
 };
 
 class IceSolver {
