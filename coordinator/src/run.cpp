@@ -161,6 +161,9 @@ class Run {
   double next_output_s_ = 0.0;
   std::string last_checkpoint_ = "none";
   double handler_seconds_ = 0.0;
+  // The solvers' own step times (their handlers, as they report them) and the wall of the
+  // macro-step loop, so the cost of a mode can be told from its set-up.
+  double fluid_step_seconds_ = 0.0, ice_step_seconds_ = 0.0, loop_seconds_ = 0.0;
 };
 
 void Run::start_peers() {
@@ -248,8 +251,11 @@ std::vector<std::string> Run::make_columns() const {
 }
 
 void Run::record_row() {
-  handler_seconds_ += take_wall_clock(*state_.ice.mutable_diagnostics());
-  handler_seconds_ += take_wall_clock(*state_.fluid.mutable_diagnostics());
+  const double ice_s = take_wall_clock(*state_.ice.mutable_diagnostics());
+  const double fluid_s = take_wall_clock(*state_.fluid.mutable_diagnostics());
+  handler_seconds_ += ice_s + fluid_s;
+  ice_step_seconds_ += ice_s;
+  fluid_step_seconds_ += fluid_s;
   std::vector<double> row = {state_.time_s, static_cast<double>(state_.macro_step), static_cast<double>(state_.n),
                              state_.dt_fluid, state_.dt_ice, peers_.fluid ? state_.fluid.dt_bound() : 0.0,
                              peers_.ice ? state_.ice.dt_bound() : 0.0,
@@ -398,6 +404,8 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   const double bus_seconds = opt_.in_process ? 0.0 : std::max(0.0, round_trip - handler_seconds_);
   j.set("wall_seconds", Json::number(wall));
   j.set("bus_seconds", Json::number(bus_seconds));
+  j.set("loop_seconds", Json::number(loop_seconds_));
+  j.set("step_seconds", Json::object().set("fluid", Json::number(fluid_step_seconds_)).set("ice", Json::number(ice_step_seconds_)));
   j.set("pieces", Json::integer(peers_.ice ? state_.ice.pieces() : 0));
   Json events = Json::array();
   for (const auto& e : breakup_.events())
@@ -473,6 +481,7 @@ int Run::execute() {
     auto schedule = make_schedule(case_.run.schedule, fs::absolute(out_ / "subiteration"));
     const std::uint64_t first_step = state_.macro_step;
     const double eps = 1e-12 * case_.run.t_end_s;
+    const TimeInto loop_time(loop_seconds_);
     while (state_.time_s < case_.run.t_end_s - eps) {
       schedule->advance(state_, peers_, case_.run);
       if (peers_.ice) breakup_.update(state_.ice, state_.time_s);

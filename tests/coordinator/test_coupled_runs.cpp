@@ -59,6 +59,23 @@ TEST(CoupledRun, ServicesAndInProcessGiveTheSameBits) {
   for (const char* key : {"\"status\": \"stopped\"", "\"macro_steps\": 60", "\"bus_seconds\"", "\"wall_seconds\"",
                           "\"protocol_version\": 1", "\"floe_fluid\"", "\"ice_substeps\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key << " missing in summary.json";
+  // Where the time went: the solvers' steps lie inside the time loop, which lies inside the run.
+  auto number = [&](const std::string& key) {
+    const auto at = summary.find("\"" + key + "\": ");
+    return at == std::string::npos ? NAN : std::stod(summary.substr(at + key.size() + 4));
+  };
+  const double fluid_s = number("fluid"), ice_s = number("ice");  // the first "fluid" is the particle count
+  const auto steps_at = summary.find("\"step_seconds\"");
+  ASSERT_NE(steps_at, std::string::npos) << "step_seconds missing in summary.json";
+  const std::string steps = summary.substr(steps_at);
+  const double fluid_step = std::stod(steps.substr(steps.find("\"fluid\": ") + 9));
+  const double ice_step = std::stod(steps.substr(steps.find("\"ice\": ") + 7));
+  EXPECT_GT(fluid_s, 0.0);
+  EXPECT_GT(ice_s, 0.0);
+  EXPECT_GT(fluid_step, 0.0);
+  EXPECT_GT(ice_step, 0.0);
+  EXPECT_LE(fluid_step + ice_step, number("loop_seconds"));
+  EXPECT_LE(number("loop_seconds"), number("wall_seconds"));
   EXPECT_TRUE(fs::exists(a / "fluid.xdmf") && fs::exists(a / "ice.xdmf"));
   fs::remove_all(a);
   fs::remove_all(b);
