@@ -1,0 +1,86 @@
+#!/usr/bin/python3
+"""tools/yield_events.py on a synthetic time series: the yield events, the closest approach and
+the pressures in the window before each, the baseline, and bad folders refused by name. Run with
+Debian's /usr/bin/python3 (numpy, yaml)."""
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+TOOL = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "yield_events.py")
+COLUMNS = ["t_s", "macro_step", "max_plastic_strain", "ice_max_principal_stress_Pa", "ice_max_principal_stress_x_m",
+           "fluid_ice_gap_min_over_dx", "fluid_near_ice_fluid_pressure_max_Pa", "fluid_dummy_pressure_max_Pa"]
+
+
+def run_tool(folder, *args):
+    return subprocess.run([sys.executable, TOOL, folder, *args], capture_output=True, text=True)
+
+
+class YieldEvents(unittest.TestCase):
+    def setUp(self):
+        # D = 9.81 m, so sqrt(D/g) = 1 s and times read the same in both units. Floe edge at 2 D.
+        self.tmp = tempfile.TemporaryDirectory()
+        run = self.run_dir = self.tmp.name
+        with open(os.path.join(run, "case.yaml"), "w") as f:
+            f.write("units: {D: 9.81}\nfluid:\n  wavemaker: {start_time: 1 sqrt(D/g)}\n"
+                    "ice:\n  floe: {left_edge: 2 D}\n")
+        rows = []
+        for k in range(101):  # t = 0 to 10, steps of 0.1
+            t = 0.1 * k
+            eps = 0.0 if t < 6.0 else 0.02 if t < 6.25 else 0.15 if t < 8.0 else 0.4
+            gap = 1.0 - 0.05 * (k % 3)  # 0.9 to 1.0 dx, the baseline
+            p_fluid, p_dummy = 300.0 + k, 250.0
+            if abs(t - 5.9) < 1e-9:  # the slam just before the first yield
+                gap, p_fluid, p_dummy = 0.25, 8000.0, 6000.0
+            sigma = 20e3 if abs(t - 4.0) < 1e-9 else 10e3
+            x = 2 * 9.81 + (1.7 * 9.81 if abs(t - 4.0) < 1e-9 else 0.5 * 9.81)
+            rows.append([t, k, eps, sigma, x, gap, p_fluid, p_dummy])
+        with open(os.path.join(run, "timeseries.csv"), "w") as f:
+            f.write(",".join(COLUMNS) + "\n")
+            for r in rows:
+                f.write(",".join(repr(v) for v in r) + "\n")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_events_and_the_window_before_them(self):
+        r = run_tool(self.run_dir, "--window", "0.2", "--jump", "0.1")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        lines = {l.split()[0] + " " + l.split()[1]: l for l in r.stdout.splitlines() if l.strip()}
+        first = lines["first plastic"].split()
+        self.assertEqual(first[3:5], ["6.000", "0.02"])
+        # The slam at t = 5.9 lies in the 0.2 window before the first yield.
+        self.assertIn("0.250 (5.900)", lines["first plastic"])
+        self.assertIn("8000 (5.900)", lines["first plastic"])
+        self.assertIn("6000 (5.900)", lines["first plastic"])
+        self.assertIn("6.300", lines["strain past"])
+        # 0.15 -> 0.4 at t = 8.0 is a rise by more than 0.1.
+        self.assertIn("8.000", lines["strain rose"])
+
+    def test_baseline_leaves_out_the_window_before_the_yield(self):
+        out = run_tool(self.run_dir).stdout
+        base = next(l for l in out.splitlines() if l.startswith("baseline"))
+        # From the wavemaker's start (t = 1) to 0.2 before the first yield: the slam is not in it.
+        self.assertIn("t = 1.00 to 5.80", base)
+        self.assertIn("closest approach 0.900 dx", base)
+        self.assertIn("largest 357 Pa", base)  # 300 + k at t = 5.7 (k = 57)
+        peak = next(l for l in out.splitlines() if l.startswith("largest principal"))
+        self.assertIn("20.0 kPa at 1.70 D from the edge, t = 4.000", peak)
+
+    def test_a_series_without_the_interface_columns_is_refused_by_name(self):
+        with open(os.path.join(self.run_dir, "timeseries.csv"), "w") as f:
+            f.write("t_s,max_plastic_strain\n0,0\n")
+        r = run_tool(self.run_dir)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("has no column fluid_ice_gap_min_over_dx, fluid_near_ice_fluid_pressure_max_Pa", r.stderr)
+
+    def test_a_folder_without_a_case_is_refused_by_name(self):
+        os.remove(os.path.join(self.run_dir, "case.yaml"))
+        r = run_tool(self.run_dir)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("case.yaml lacks units: D or ice.floe.left_edge", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,144 @@
+#!/usr/bin/python3
+"""What the interface looked like when the floe yielded, from a run's per-step time series.
+
+  /usr/bin/python3 tools/yield_events.py RUN_DIR [--window 0.2] [--jump 0.05] [--from T]
+
+For the first plastic strain, the first step past 0.1 (the paper's breakup indicator) and every
+later rise of the largest accumulated plastic strain by more than --jump within --window: the
+time, and over the --window before it the closest fluid-ice approach (in dx) and the largest
+near-ice fluid and dummy pressures, each with its time. The same quantities over the rest of the
+run (from --from, default the wavemaker's start) give the baseline: if the yield follows an
+approach or a pressure far outside it, a local impulse, not the wave's bending, started it.
+Also the largest principal stress of the floe, where it was (from the up-wave edge) and when.
+Times in sqrt(D/g), lengths in D; D from the run's case.yaml. Needs the per-step columns
+fluid_ice_gap_min_over_dx, fluid_near_ice_fluid_pressure_max_Pa, fluid_dummy_pressure_max_Pa,
+ice_max_principal_stress_Pa and ice_max_principal_stress_x_m (runs from before they were added
+lack them).
+Run with Debian's /usr/bin/python3 (numpy, yaml).
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+import yaml
+
+NEEDED = ["t_s", "max_plastic_strain", "fluid_ice_gap_min_over_dx", "fluid_near_ice_fluid_pressure_max_Pa",
+          "fluid_dummy_pressure_max_Pa", "ice_max_principal_stress_Pa", "ice_max_principal_stress_x_m"]
+
+
+def length_in_m(value, depth):
+    """'8 D' -> 8 depth; a bare number is metres."""
+    if isinstance(value, str) and value.strip().endswith("D"):
+        return float(value.strip()[:-1]) * depth
+    return float(value)
+
+
+def read_case(run):
+    try:
+        with open(os.path.join(run, "case.yaml")) as f:
+            case = yaml.safe_load(f)
+        depth = float(case["units"]["D"])
+        edge = length_in_m(case["ice"]["floe"]["left_edge"], depth)
+    except (OSError, KeyError, TypeError, ValueError) as e:
+        sys.exit(f"yield_events: {run}/case.yaml lacks units: D or ice.floe.left_edge ({e}); "
+                 "expected a run folder of a coupled paper case")
+    start = (case.get("fluid", {}).get("wavemaker", {}) or {}).get("start_time", 0.0)
+    return depth, edge, start
+
+
+def read_series(run):
+    path = os.path.join(run, "timeseries.csv")
+    try:
+        with open(path) as f:
+            names = f.readline().strip().split(",")
+    except OSError as e:
+        sys.exit(f"yield_events: {e}; expected RUN_DIR/timeseries.csv")
+    missing = [n for n in NEEDED if n not in names]
+    if missing:
+        sys.exit(f"yield_events: {path} has no column {', '.join(missing)}; "
+                 "expected the time series of a coupled run with the per-step interface and stress diagnostics")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {n: data[:, k] for k, n in enumerate(names)}
+
+
+def window_stats(s, mask):
+    """Closest approach, largest pressures (with their row index) over the rows in mask."""
+    idx = np.flatnonzero(mask)
+    if idx.size == 0:
+        return None
+    gap = s["fluid_ice_gap_min_over_dx"][idx]
+    pf = s["fluid_near_ice_fluid_pressure_max_Pa"][idx]
+    pd = s["fluid_dummy_pressure_max_Pa"][idx]
+    return {"gap": (gap.min(), idx[gap.argmin()]), "p_fluid": (pf.max(), idx[pf.argmax()]),
+            "p_dummy": (pd.max(), idx[pd.argmax()]), "p_fluid_median": float(np.median(pf))}
+
+
+def events(s, window, jump):
+    """Row indices of the first strain, the first past 0.1, and each later rise by > jump."""
+    eps, t = s["max_plastic_strain"], s["t"]
+    out = []
+    first = np.flatnonzero(eps > 0)
+    if first.size:
+        out.append(("first plastic strain", first[0]))
+    past = np.flatnonzero(eps >= 0.1)
+    if past.size:
+        out.append(("strain past 0.1", past[0]))
+        k = past[0]
+        while True:
+            later = np.flatnonzero((t > t[k] + window) & (eps > eps[k] + jump))
+            if not later.size:
+                break
+            k = later[0]
+            out.append((f"strain rose by > {jump}", k))
+    return out
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("run")
+    p.add_argument("--window", type=float, default=0.2, help="sqrt(D/g) looked at before each event")
+    p.add_argument("--jump", type=float, default=0.05, help="rise of the largest plastic strain that counts")
+    p.add_argument("--from", dest="t0", type=float, default=None, help="baseline start, sqrt(D/g)")
+    a = p.parse_args()
+    depth, edge, start = read_case(a.run)
+    s = read_series(a.run)
+    unit = (depth / 9.81) ** 0.5
+    s["t"] = s["t_s"] / unit
+    if a.t0 is not None:
+        t0 = a.t0
+    elif isinstance(start, str) and start.strip().endswith("sqrt(D/g)"):
+        t0 = float(start.split()[0])
+    else:
+        t0 = float(start or 0.0) / unit  # seconds
+    t = s["t"]
+    print(f"{a.run}: {len(t)} macro steps to t = {t[-1]:.2f} sqrt(D/g); floe edge at {edge / depth:.3g} D")
+    found = events(s, a.window, a.jump)
+    first_yield_t = t[found[0][1]] if found else np.inf
+    base = window_stats(s, (t >= t0) & (t < first_yield_t - a.window))
+    if base:
+        print(f"baseline t = {t0:.2f} to {min(first_yield_t - a.window, t[-1]):.2f}: closest approach "
+              f"{base['gap'][0]:.3f} dx at t = {t[base['gap'][1]]:.3f}; near-ice fluid pressure median "
+              f"{base['p_fluid_median']:.0f} Pa, largest {base['p_fluid'][0]:.0f} Pa at t = {t[base['p_fluid'][1]]:.3f}; "
+              f"largest dummy pressure {base['p_dummy'][0]:.0f} Pa at t = {t[base['p_dummy'][1]]:.3f}")
+    sig = s["ice_max_principal_stress_Pa"]
+    pre = np.flatnonzero((t >= t0) & (t < first_yield_t))
+    if pre.size:
+        k = pre[sig[pre].argmax()]
+        print(f"largest principal stress before the first yield: {sig[k] / 1e3:.1f} kPa at "
+              f"{(s['ice_max_principal_stress_x_m'][k] - edge) / depth:.2f} D from the edge, t = {t[k]:.3f}")
+    if not found:
+        print("no plastic strain yet")
+        return 0
+    print("event                      t      eps_p | window before it: closest dx (t)   p_fluid Pa (t)    "
+          "p_dummy Pa (t)   | sigma_1 kPa at x/D")
+    for name, k in found:
+        w = window_stats(s, (t >= t[k] - a.window) & (t <= t[k]))
+        print(f"{name:24s} {t[k]:8.3f} {s['max_plastic_strain'][k]:7.3g} | {w['gap'][0]:6.3f} ({t[w['gap'][1]]:.3f})  "
+              f"{w['p_fluid'][0]:8.0f} ({t[w['p_fluid'][1]]:.3f})  {w['p_dummy'][0]:8.0f} ({t[w['p_dummy'][1]]:.3f}) | "
+              f"{sig[k] / 1e3:5.1f} at {(s['ice_max_principal_stress_x_m'][k] - edge) / depth:.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
