@@ -5,8 +5,10 @@
 
 For the first plastic strain, the first step past 0.1 (the paper's breakup indicator) and every
 later rise of the largest accumulated plastic strain by more than --jump within --window: the
-time, and over the --window before it the closest fluid-ice approach (in dx) and the largest
-near-ice fluid and dummy pressures, each with its time. The same quantities over the rest of the
+time, and over the --window before it the closest fluid-ice approach (in dx), the largest
+near-ice fluid and dummy pressures, each with its time, and the rms of the fast part of the
+fluid force on the floe (oscillations quicker than 0.05 sqrt(D/g), where the coupling's
+flexural instability shows first). The same quantities over the rest of the
 run (from --from, default the wavemaker's start) give the baseline: if the yield follows an
 approach or a pressure far outside it, a local impulse, not the wave's bending, started it.
 Also the largest principal stress of the floe, where it was (from the up-wave edge) and when.
@@ -23,8 +25,11 @@ import sys
 import numpy as np
 import yaml
 
-NEEDED = ["t_s", "max_plastic_strain", "fluid_ice_gap_min_over_dx", "fluid_near_ice_fluid_pressure_max_Pa",
+NEEDED = ["t_s", "max_plastic_strain", "force_x_N", "force_y_N", "fluid_ice_gap_min_over_dx", "fluid_near_ice_fluid_pressure_max_Pa",
           "fluid_dummy_pressure_max_Pa", "ice_max_principal_stress_Pa", "ice_max_principal_stress_x_m"]
+
+
+FAST_SPAN = 0.05  # sqrt(D/g): force oscillations faster than about 20 per sqrt(D/g) are "fast"
 
 
 def length_in_m(value, depth):
@@ -62,8 +67,23 @@ def read_series(run):
     return {n: data[:, k] for k, n in enumerate(names)}
 
 
+def high_pass(values, t, span):
+    """values minus their centred running mean over `span` (in the units of t)."""
+    if len(t) < 3:
+        return values - values.mean()
+    steps = max(3, int(round(span / np.median(np.diff(t)))) | 1)  # odd, at least 3 rows
+    if len(values) < steps:
+        return values - values.mean()
+    c = np.concatenate([[0.0], np.cumsum(values)])
+    half = steps // 2
+    lo = np.clip(np.arange(len(values)) - half, 0, len(values))
+    hi = np.clip(np.arange(len(values)) + half + 1, 0, len(values))
+    return values - (c[hi] - c[lo]) / (hi - lo)
+
+
 def window_stats(s, mask):
-    """Closest approach, largest pressures (with their row index) over the rows in mask."""
+    """Closest approach, largest pressures (with their row index) and the rms of the force's
+    fast part over the rows in mask."""
     idx = np.flatnonzero(mask)
     if idx.size == 0:
         return None
@@ -71,7 +91,8 @@ def window_stats(s, mask):
     pf = s["fluid_near_ice_fluid_pressure_max_Pa"][idx]
     pd = s["fluid_dummy_pressure_max_Pa"][idx]
     return {"gap": (gap.min(), idx[gap.argmin()]), "p_fluid": (pf.max(), idx[pf.argmax()]),
-            "p_dummy": (pd.max(), idx[pd.argmax()]), "p_fluid_median": float(np.median(pf))}
+            "p_dummy": (pd.max(), idx[pd.argmax()]), "p_fluid_median": float(np.median(pf)),
+            "fast": float(np.sqrt(np.mean(s["fast_force"][idx] ** 2)))}
 
 
 def events(s, window, jump):
@@ -112,6 +133,9 @@ def main():
     else:
         t0 = float(start or 0.0) / unit  # seconds
     t = s["t"]
+    # The coupling's flexural instability shows first as a fast oscillation of the fluid force
+    # on the floe (docs/validation-notes.md); slower than FAST_SPAN it is the wave's own load.
+    s["fast_force"] = np.hypot(high_pass(s["force_x_N"], t, FAST_SPAN), high_pass(s["force_y_N"], t, FAST_SPAN))
     print(f"{a.run}: {len(t)} macro steps to t = {t[-1]:.2f} sqrt(D/g); floe edge at {edge / depth:.3g} D")
     found = events(s, a.window, a.jump)
     first_yield_t = t[found[0][1]] if found else np.inf
@@ -120,7 +144,8 @@ def main():
         print(f"baseline t = {t0:.2f} to {min(first_yield_t - a.window, t[-1]):.2f}: closest approach "
               f"{base['gap'][0]:.3f} dx at t = {t[base['gap'][1]]:.3f}; near-ice fluid pressure median "
               f"{base['p_fluid_median']:.0f} Pa, largest {base['p_fluid'][0]:.0f} Pa at t = {t[base['p_fluid'][1]]:.3f}; "
-              f"largest dummy pressure {base['p_dummy'][0]:.0f} Pa at t = {t[base['p_dummy'][1]]:.3f}")
+              f"largest dummy pressure {base['p_dummy'][0]:.0f} Pa at t = {t[base['p_dummy'][1]]:.3f}; "
+              f"fast force rms {base['fast']:.3g} N/m")
     sig = s["ice_max_principal_stress_Pa"]
     pre = np.flatnonzero((t >= t0) & (t < first_yield_t))
     if pre.size:
@@ -131,11 +156,12 @@ def main():
         print("no plastic strain yet")
         return 0
     print("event                      t      eps_p | window before it: closest dx (t)   p_fluid Pa (t)    "
-          "p_dummy Pa (t)   | sigma_1 kPa at x/D")
+          "p_dummy Pa (t)   fast force N/m | sigma_1 kPa at x/D")
     for name, k in found:
         w = window_stats(s, (t >= t[k] - a.window) & (t <= t[k]))
         print(f"{name:24s} {t[k]:8.3f} {s['max_plastic_strain'][k]:7.3g} | {w['gap'][0]:6.3f} ({t[w['gap'][1]]:.3f})  "
-              f"{w['p_fluid'][0]:8.0f} ({t[w['p_fluid'][1]]:.3f})  {w['p_dummy'][0]:8.0f} ({t[w['p_dummy'][1]]:.3f}) | "
+              f"{w['p_fluid'][0]:8.0f} ({t[w['p_fluid'][1]]:.3f})  {w['p_dummy'][0]:8.0f} ({t[w['p_dummy'][1]]:.3f})  "
+              f"{w['fast']:9.3g} | "
               f"{sig[k] / 1e3:5.1f} at {(s['ice_max_principal_stress_x_m'][k] - edge) / depth:.2f}")
     return 0
 

@@ -9,7 +9,7 @@ import tempfile
 import unittest
 
 TOOL = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "yield_events.py")
-COLUMNS = ["t_s", "macro_step", "max_plastic_strain", "ice_max_principal_stress_Pa", "ice_max_principal_stress_x_m",
+COLUMNS = ["t_s", "macro_step", "max_plastic_strain", "force_x_N", "force_y_N", "ice_max_principal_stress_Pa", "ice_max_principal_stress_x_m",
            "fluid_ice_gap_min_over_dx", "fluid_near_ice_fluid_pressure_max_Pa", "fluid_dummy_pressure_max_Pa"]
 
 
@@ -35,7 +35,9 @@ class YieldEvents(unittest.TestCase):
                 gap, p_fluid, p_dummy = 0.25, 8000.0, 6000.0
             sigma = 20e3 if abs(t - 4.0) < 1e-9 else 10e3
             x = 2 * 9.81 + (1.7 * 9.81 if abs(t - 4.0) < 1e-9 else 0.5 * 9.81)
-            rows.append([t, k, eps, sigma, x, gap, p_fluid, p_dummy])
+            # A steady force, with a fast alternating part only just before the first yield.
+            fx = 1.0 + (40.0 * (-1) ** k if 5.65 < t < 6.05 else 0.0)
+            rows.append([t, k, eps, fx, 260.0, sigma, x, gap, p_fluid, p_dummy])
         with open(os.path.join(run, "timeseries.csv"), "w") as f:
             f.write(",".join(COLUMNS) + "\n")
             for r in rows:
@@ -55,6 +57,8 @@ class YieldEvents(unittest.TestCase):
         self.assertIn("8000 (5.900)", lines["first plastic"])
         self.assertIn("6000 (5.900)", lines["first plastic"])
         self.assertIn("6.300", lines["strain past"])
+        fast = float(lines["first plastic"].split("|")[1].split()[-1])
+        self.assertGreater(fast, 20.0)  # the +-40 N/m alternation, seen through a 3-row mean
         # 0.15 -> 0.4 at t = 8.0 is a rise by more than 0.1.
         self.assertIn("8.000", lines["strain rose"])
 
@@ -65,6 +69,8 @@ class YieldEvents(unittest.TestCase):
         self.assertIn("t = 1.00 to 5.80", base)
         self.assertIn("closest approach 0.900 dx", base)
         self.assertIn("largest 357 Pa", base)  # 300 + k at t = 5.7 (k = 57)
+        self.assertIn("fast force rms", base)
+        self.assertLess(float(base.split("fast force rms ")[1].split()[0]), 15.0)  # only its edge
         peak = next(l for l in out.splitlines() if l.startswith("largest principal"))
         self.assertIn("20.0 kPa at 1.70 D from the edge, t = 4.000", peak)
 
@@ -73,7 +79,7 @@ class YieldEvents(unittest.TestCase):
             f.write("t_s,max_plastic_strain\n0,0\n")
         r = run_tool(self.run_dir)
         self.assertNotEqual(r.returncode, 0)
-        self.assertIn("has no column fluid_ice_gap_min_over_dx, fluid_near_ice_fluid_pressure_max_Pa", r.stderr)
+        self.assertIn("has no column force_x_N, force_y_N, fluid_ice_gap_min_over_dx", r.stderr)
 
     def test_a_folder_without_a_case_is_refused_by_name(self):
         os.remove(os.path.join(self.run_dir, "case.yaml"))
