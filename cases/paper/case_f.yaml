@@ -18,6 +18,11 @@ fluid:
                             # and the piston waves validate at 2.0 (docs/fluid-model.md)
   delta: 0.01               # delta-SPH coefficient, the paper's value (Section 3)
   alpha: 0.02               # chosen: Monaghan viscosity for water waves (paper silent)
+  ice_interface:
+    alpha: 0.1              # chosen: the fluid-ice pairs' viscosity (Eq. 18b). Water stranded on the
+                            # floe (a few particles on a corner after an overwash) is a stiff, light
+                            # oscillator that the frozen force pumps at n = 12; 0.1 damps it, 0.02 and
+                            # 0.05 do not (docs/coupling.md, "Water stranded on the floe")
   tank:
     length: 60 D            # 24 m (Section 5.1)
     height: 1.6 D

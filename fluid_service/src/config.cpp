@@ -66,6 +66,20 @@ void validate(const FluidConfig& c, const std::string& file) {
                                    "] overlaps the wall at tank.length = " + num(c.tank_length));
   if (c.depth > c.tank_height * (1.0 + 1e-12))
     fail(file, "water.depth", "exceeds tank.height = " + num(c.tank_height));
+  for (std::size_t i = 0; i < c.water_blocks.size(); ++i) {
+    const auto& b = c.water_blocks[i];
+    const std::string key = "water.blocks[" + std::to_string(i) + "]";
+    if (!(b.x1 > b.x0) || !(b.y1 > b.y0)) fail(file, key, "needs x0 < x1 and y0 < y1");
+    if (b.x0 < 0.0 || b.x1 > c.tank_length * (1.0 + 1e-12) || b.y0 < 0.0 || b.y1 > c.tank_height * (1.0 + 1e-12))
+      fail(file, key, "must lie inside the tank [0, " + num(c.tank_length) + "] x [0, " + num(c.tank_height) + "]");
+    if (b.y0 < c.depth * (1.0 - 1e-12) && b.x0 < c.water_x0 + c.water_length && b.x1 > c.water_x0)
+      fail(file, key, "overlaps the water block; expected y0 >= water.depth = " + num(c.depth) + " over it");
+    if (c.lattice != Lattice::square) fail(file, key, "needs lattice: square (its particles sit on the dx lattice)");
+    const double ix0 = std::ceil(b.x0 / c.dx - 0.5), ix1 = std::floor(b.x1 / c.dx - 0.5);
+    const double iy0 = std::ceil(b.y0 / c.dx - 0.5), iy1 = std::floor(b.y1 / c.dx - 0.5);
+    if (ix1 < ix0 || iy1 < iy0)
+      fail(file, key, "holds no lattice site ((i + 1/2) dx, (j + 1/2) dx); make it at least dx = " + num(c.dx) + " wide and high");
+  }
   if (c.tank_length / c.dx > 4.0e6 || c.tank_height / c.dx > 4.0e6)
     fail(file, "dx", "too small for the tank");
   for (std::size_t i = 0; i < c.probes.size(); ++i)
@@ -148,6 +162,8 @@ FluidConfig parse_fluid_section(const config::Section& f, const config::Section&
   c.water_x0 = water.non_negative("x0", 0.0);
   c.water_length = water.positive("length", c.tank_length - c.water_x0);
   c.depth = water.positive("depth");
+  for (const auto& b : water.list("blocks"))
+    c.water_blocks.push_back({b.number("x0"), b.number("y0"), b.number("x1"), b.number("y1")});
 
   if (auto w = f.optional_child("wavemaker")) {
     auto& m = c.wavemaker;
@@ -187,6 +203,10 @@ FluidConfig parse_fluid_section(const config::Section& f, const config::Section&
             : coupling::DummyPressureModel::zhang_eq32;
     c.ice_no_slip = ii->flag("no_slip", true);
     c.ice_max_distance_ratio = ii->positive("max_distance_ratio", 1.5);
+    if (ii->has("alpha")) {
+      c.ice_alpha = ii->non_negative("alpha", 0.0);
+      if (c.ice_alpha > 1.0) ii->fail("alpha", "must lie in [0, 1] (the fluid-ice pairs' Monaghan viscosity)");
+    }
   }
 
   // u_max: the case's expected largest flow speed (q_f = 10 u_max). Default: sqrt(g (D + H))

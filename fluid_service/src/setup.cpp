@@ -49,13 +49,20 @@ void FluidSolver::build_particles() {
       for (long i = 0; i < nx; ++i)
         place((static_cast<double>(ix0 + i) + 0.5) * dx, (static_cast<double>(j) + 0.5) * dx);
   }
+  const std::size_t in_block = water_x.size();
+  // Extra blocks (drops, films): lattice sites ((i + 1/2) dx, (j + 1/2) dx) inside each box.
+  for (const auto& b : cfg_.water_blocks)
+    for (long j = std::lround(std::ceil(b.y0 / dx - 0.5)); (static_cast<double>(j) + 0.5) * dx <= b.y1; ++j)
+      for (long i = std::lround(std::ceil(b.x0 / dx - 0.5)); (static_cast<double>(i) + 0.5) * dx <= b.x1; ++i)
+        place((static_cast<double>(i) + 0.5) * dx, (static_cast<double>(j) + 0.5) * dx);
   fp_.resize(water_x.size());
   for (std::size_t k = 0; k < water_x.size(); ++k) {
     fp_.id[k] = static_cast<std::int64_t>(k);
     fp_.x[k] = water_x[k];
     fp_.y[k] = water_y[k];
-    // Hydrostatic start: p = rho0 g (D - y), rho = rho0 (1 + p / B)^(1/7).
-    fp_.p[k] = cfg_.rho0 * g * (d - fp_.y[k]);
+    // Hydrostatic start: p = rho0 g (D - y), rho = rho0 (1 + p / B)^(1/7); a block above the
+    // water starts at rest at p = 0.
+    fp_.p[k] = k < in_block ? cfg_.rho0 * g * (d - fp_.y[k]) : 0.0;
     fp_.rho[k] = eos_.density(fp_.p[k]);
     fp_.mass[k] = fp_.rho[k] * area;
   }

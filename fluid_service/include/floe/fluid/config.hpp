@@ -67,10 +67,17 @@ struct FluidConfig {
     bool contains(double x, double y) const { return x > x0 && x < x1 && y > y0 && y < y1; }
   };
   std::vector<Region> solid_regions;
+  // Extra water at rest above the main block (`water.blocks`, square lattice only): drops or a
+  // film left on the floe, e.g. the overwash a wave strands on its corner. p = 0, rho = rho0.
+  std::vector<Region> water_blocks;
   // Fluid-ice interface (Sections 4.2-4.4), passed to coupling::InterfaceParams.
   coupling::DummyPressureModel ice_pressure_model = coupling::DummyPressureModel::zhang_eq32;
   bool ice_no_slip = true;
   double ice_max_distance_ratio = 1.5;
+  // Monaghan viscosity of the fluid-ice pairs (Eq. 18b); negative: the fluid's alpha. A few
+  // fluid particles on the ice (a drop, a film on a corner) are a stiff light oscillator that
+  // the frozen force of Section 4.5 pumps at n = 12; 0.1 damps it (docs/coupling.md).
+  double ice_alpha = -1.0;
 
   double h() const { return h_over_dx * dx; }
   double sound_speed() const { return 10.0 * u_max; }  // q_f = 10 u_max (Eq. 15)
