@@ -43,11 +43,12 @@ def read_case(run):
     try:
         with open(os.path.join(run, "case.yaml")) as f:
             case = yaml.safe_load(f)
-        depth = float(case["units"]["D"])
+        units = case.get("units") or {}
+        depth = float(units["D"] if "D" in units else case["run"]["depth"])
         edge = length_in_m(case["ice"]["floe"]["left_edge"], depth)
     except (OSError, KeyError, TypeError, ValueError) as e:
-        sys.exit(f"yield_events: {run}/case.yaml lacks units: D or ice.floe.left_edge ({e}); "
-                 "expected a run folder of a coupled paper case")
+        sys.exit(f"yield_events: {run}/case.yaml lacks the depth (units: D or run.depth) or ice.floe.left_edge "
+                 f"({e}); expected the folder of a coupled run")
     start = (case.get("fluid", {}).get("wavemaker", {}) or {}).get("start_time", 0.0)
     return depth, edge, start
 

@@ -124,3 +124,33 @@ TEST(LightFloe, AdamiEq37ThrowsTheFloeOut) {
   EXPECT_TRUE(rc != 0 || hmax > 5 * dx) << "Eq. 37 kept the light floe at its draft: heave up to " << hmax << " m";
   fs::remove_all(fs::temp_directory_path() / ("floe_val_light_eq37_" + std::to_string(getpid())));
 }
+
+// A 2 x 3 particle column of water left on the floe's corner (cases/validation/stranded_water.yaml):
+// with the case's fluid-ice viscosity (0.1) the water there stays near hydrostatic and the floe
+// elastic; with the fluid's own 0.02 the frozen force pumps the column's pressure past 10 kPa and
+// the floe yields, the event that broke the reduced case A floe away from its bending peak.
+TEST(StrandedWater, AColumnOnTheFloeCornerStaysCalmWithTheInterfaceViscosity) {
+  auto largest = [](const fs::path& csv, const char* column) {
+    auto c = columns(csv);
+    double v = -1e300;
+    for (double x : c[column]) v = std::max(v, x);
+    return v;
+  };
+  const fs::path calm = fs::temp_directory_path() / ("floe_val_stranded_" + std::to_string(getpid()));
+  const fs::path pumped = calm.string() + "_alpha002";
+  for (const auto& [out, extra] : {std::pair{calm, std::string()},
+                                   std::pair{pumped, std::string(" --set fluid.ice_interface.alpha=0.02")}}) {
+    fs::remove_all(out);
+    ASSERT_EQ(run("run " + kCases + "stranded_water.yaml --in-process --no-progress --no-plots --out " + out.string() + extra,
+                  out.string() + ".log"),
+              0)
+        << slurp(out.string() + ".log");
+  }
+  // Hydrostatic at the floe's bottom is rho g 0.0445 D = 175 Pa; the start adds a transient.
+  EXPECT_LT(largest(calm / "timeseries.csv", "fluid_near_ice_fluid_pressure_max_Pa"), 1000.0);
+  EXPECT_EQ(largest(calm / "timeseries.csv", "max_plastic_strain"), 0.0);
+  EXPECT_GT(largest(pumped / "timeseries.csv", "fluid_near_ice_fluid_pressure_max_Pa"), 10000.0);
+  EXPECT_GT(largest(pumped / "timeseries.csv", "max_plastic_strain"), 0.1);
+  fs::remove_all(calm);
+  fs::remove_all(pumped);
+}

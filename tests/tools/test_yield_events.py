@@ -81,11 +81,19 @@ class YieldEvents(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("has no column force_x_N, force_y_N, fluid_ice_gap_min_over_dx", r.stderr)
 
+    def test_the_depth_may_come_from_run_depth_in_metres(self):
+        with open(os.path.join(self.run_dir, "case.yaml"), "w") as f:
+            f.write("run: {depth: 9.81}\nice:\n  floe: {left_edge: 19.62}\n")
+        r = run_tool(self.run_dir, "--from", "1")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("floe edge at 2 D", r.stdout)
+        self.assertIn("20.0 kPa at 1.70 D from the edge", r.stdout)
+
     def test_a_folder_without_a_case_is_refused_by_name(self):
         os.remove(os.path.join(self.run_dir, "case.yaml"))
         r = run_tool(self.run_dir)
         self.assertNotEqual(r.returncode, 0)
-        self.assertIn("case.yaml lacks units: D or ice.floe.left_edge", r.stderr)
+        self.assertIn("case.yaml lacks the depth (units: D or run.depth) or ice.floe.left_edge", r.stderr)
 
 
 if __name__ == "__main__":
