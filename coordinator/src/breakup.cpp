@@ -11,7 +11,9 @@ void BreakupTracker::start(const floe::v1::IceStepReply& ice, double dx_m) {
   started_ = b.x_size() > 0;
   merge_ = 2.0 * dx_m;
   events_.clear();
+  x0_.clear();
   if (!started_) return;
+  for (int k = 0; k < b.x_size(); ++k) x0_[b.id(k)] = b.x(k);
   double xmin = b.x(0), xmax = b.x(0), ymin = b.y(0), ymax = b.y(0);
   for (int k = 1; k < b.x_size(); ++k) {
     xmin = std::min(xmin, b.x(k));
@@ -37,6 +39,7 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
   std::vector<FractureEvent> added;
   const auto& b = ice.ice();
   std::map<std::int64_t, PieceExtent> by_piece;
+  std::map<std::int64_t, std::pair<double, double>> initial_extent;  // piece -> x0 range
   const bool have_pieces = ice.piece_of_size() == b.x_size();
   for (int k = 0; k < b.x_size(); ++k) {
     const std::int64_t piece = have_pieces ? ice.piece_of(k) : 0;
@@ -44,20 +47,30 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
     it->second.x_min = std::min(it->second.x_min, b.x(k));
     it->second.x_max = std::max(it->second.x_max, b.x(k));
     it->second.particles += 1;
+    const auto x0 = x0_.find(b.id(k));
+    if (x0 != x0_.end()) {
+      auto [r, first] = initial_extent.try_emplace(piece, x0->second, x0->second);
+      r->second.first = std::min(r->second.first, x0->second);
+      r->second.second = std::max(r->second.second, x0->second);
+    }
   }
   pieces_.clear();
   for (auto& [id, ext] : by_piece) pieces_.push_back(ext);
   std::sort(pieces_.begin(), pieces_.end(),
             [](const PieceExtent& a, const PieceExtent& c) { return a.x_min < c.x_min; });
   // A boundary between neighbouring pieces along x is a crack; it is new when no earlier
-  // event lies within the merge distance.
+  // event lies within the merge distance (along the floe).
   for (std::size_t k = 1; k < pieces_.size(); ++k) {
     const double x = 0.5 * (pieces_[k - 1].x_max + pieces_[k].x_min);
+    const auto left = initial_extent.find(pieces_[k - 1].piece), right = initial_extent.find(pieces_[k].piece);
+    const double along = left != initial_extent.end() && right != initial_extent.end()
+                             ? 0.5 * (left->second.second + right->second.first) - edge_x_
+                             : x - edge_x_;
     const bool known = std::any_of(events_.begin(), events_.end(),
-                                   [&](const FractureEvent& e) { return std::abs(e.x_m - x) < merge_; });
+                                   [&](const FractureEvent& e) { return std::abs(e.along_m - along) < merge_; });
     if (!known) {
-      events_.push_back({t_s, x});
-      added.push_back({t_s, x});
+      events_.push_back({t_s, x, along});
+      added.push_back({t_s, x, along});
     }
   }
   return added;
@@ -68,8 +81,8 @@ double BreakupTracker::fracture_length_m() const {
   // The first break in time; among simultaneous ones, the one nearest the up-wave edge.
   const FractureEvent* first = &events_.front();
   for (const auto& e : events_)
-    if (e.t_s < first->t_s || (e.t_s == first->t_s && e.x_m < first->x_m)) first = &e;
-  return first->x_m - edge_x_;
+    if (e.t_s < first->t_s || (e.t_s == first->t_s && e.along_m < first->along_m)) first = &e;
+  return first->along_m;
 }
 
 double BreakupTracker::heave_m(const floe::v1::IceStepReply& ice) const {
@@ -80,13 +93,22 @@ double BreakupTracker::heave_m(const floe::v1::IceStepReply& ice) const {
 }
 
 void BreakupTracker::restore(std::vector<FractureEvent> events, double edge_x, std::int64_t middle_id,
-                             double middle_y0, double merge_distance) {
+                             double middle_y0, double merge_distance,
+                             std::vector<std::pair<std::int64_t, double>> initial_x) {
   started_ = true;
+  x0_.clear();
+  for (const auto& [id, x] : initial_x) x0_[id] = x;
   events_ = std::move(events);
   edge_x_ = edge_x;
   middle_id_ = middle_id;
   middle_y0_ = middle_y0;
   merge_ = merge_distance;
+}
+
+std::vector<std::pair<std::int64_t, double>> BreakupTracker::initial_x() const {
+  std::vector<std::pair<std::int64_t, double>> v(x0_.begin(), x0_.end());
+  std::sort(v.begin(), v.end());  // a checkpoint's bytes do not depend on the hash order
+  return v;
 }
 
 double mean_trough_to_peak(const std::vector<double>& t, const std::vector<double>& y, double t_start,

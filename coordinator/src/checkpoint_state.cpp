@@ -1,5 +1,6 @@
 #include "floe/coordinator/checkpoint_state.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -9,7 +10,9 @@
 namespace floe::coordinator {
 
 namespace {
-constexpr char kMagic[8] = {'F', 'L', 'O', 'E', 'C', 'K', 'P', '1'};
+// Version 2 adds each event's along_m and the ice's initial x; version 1 files still load.
+constexpr char kMagic[8] = {'F', 'L', 'O', 'E', 'C', 'K', 'P', '2'};
+constexpr char kMagicV1[8] = {'F', 'L', 'O', 'E', 'C', 'K', 'P', '1'};
 
 struct Writer {
   std::ofstream& out;
@@ -61,6 +64,12 @@ void save_coordinator_checkpoint(const std::filesystem::path& file, const Coordi
     for (const auto& e : c.events) {
       w.pod(e.t_s);
       w.pod(e.x_m);
+      w.pod(e.along_m);
+    }
+    w.pod<std::uint64_t>(c.initial_x.size());
+    for (const auto& [id, x] : c.initial_x) {
+      w.pod(id);
+      w.pod(x);
     }
     w.pod(c.edge_x);
     w.pod(c.middle_y0);
@@ -83,7 +92,8 @@ CoordinatorCheckpoint load_coordinator_checkpoint(const std::filesystem::path& f
   if (!in) throw std::runtime_error("cannot read " + file.string());
   char magic[8];
   in.read(magic, sizeof magic);
-  if (!in || std::string(magic, 8) != std::string(kMagic, 8))
+  const bool v1 = in && std::string(magic, 8) == std::string(kMagicV1, 8);
+  if (!in || (!v1 && std::string(magic, 8) != std::string(kMagic, 8)))
     throw std::runtime_error(file.string() + ": not a floecoupler coordinator checkpoint");
   Reader r{in, file.string()};
   CoordinatorCheckpoint c;
@@ -99,9 +109,20 @@ CoordinatorCheckpoint load_coordinator_checkpoint(const std::filesystem::path& f
   for (std::uint64_t k = 0; k < ne; ++k) {
     const double t = r.pod<double>();
     const double x = r.pod<double>();
-    c.events.push_back({t, x});
+    const double along = v1 ? NAN : r.pod<double>();
+    c.events.push_back({t, x, along});
+  }
+  if (!v1) {
+    const auto nx = r.pod<std::uint64_t>();
+    if (nx > (std::uint64_t{1} << 32)) throw std::runtime_error(file.string() + ": corrupt coordinator checkpoint");
+    for (std::uint64_t k = 0; k < nx; ++k) {
+      const auto id = r.pod<std::int64_t>();
+      c.initial_x.emplace_back(id, r.pod<double>());
+    }
   }
   c.edge_x = r.pod<double>();
+  if (v1)
+    for (auto& e : c.events) e.along_m = e.x_m - c.edge_x;  // what version 1 measured
   c.middle_y0 = r.pod<double>();
   c.merge_distance = r.pod<double>();
   c.middle_id = r.pod<std::int64_t>();

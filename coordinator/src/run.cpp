@@ -317,6 +317,7 @@ void Run::checkpoint() {
   c.events = breakup_.events();
   c.edge_x = breakup_.up_wave_edge_m();
   c.middle_id = breakup_.middle_id();
+  c.initial_x = breakup_.initial_x();
   c.middle_y0 = breakup_.middle_y0();
   c.merge_distance = breakup_.merge_distance();
   c.columns = series_->columns();
@@ -342,7 +343,7 @@ void Run::resume_from(const fs::path& folder) {
       throw bus::BusError(p->name() + " service answered " + std::string(bus::body_name(rep)) + " to a checkpoint_restore");
   }
   state_ = c.state;
-  breakup_.restore(c.events, c.edge_x, c.middle_id, c.middle_y0, c.merge_distance);
+  breakup_.restore(c.events, c.edge_x, c.middle_id, c.middle_y0, c.merge_distance, c.initial_x);
   series_->restore(c.columns, c.rows);
   next_snapshot_ = c.next_snapshot;
   next_output_s_ = c.next_output_s;
@@ -409,7 +410,7 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   j.set("pieces", Json::integer(peers_.ice ? state_.ice.pieces() : 0));
   Json events = Json::array();
   for (const auto& e : breakup_.events())
-    events.push(Json::object().set("t_s", Json::number(e.t_s)).set("x_m", Json::number(e.x_m)));
+    events.push(Json::object().set("t_s", Json::number(e.t_s)).set("x_m", Json::number(e.x_m)).set("along_m", Json::number(e.along_m)));
   j.set("fracture_events", std::move(events));
   const double fl = breakup_.fracture_length_m();
   j.set("fracture_length_m", fl >= 0 ? Json::number(fl) : Json::number(NAN));

@@ -7,7 +7,7 @@
 
 namespace {
 // A row of particles at x = 0, 0.01, ..., 0.99 split into pieces at the given particle indices.
-floe::v1::IceStepReply beam(const std::vector<int>& cuts, double lift = 0.0) {
+floe::v1::IceStepReply beam(const std::vector<int>& cuts, double lift = 0.0, double drift = 0.0) {
   floe::v1::IceStepReply r;
   int piece = 0;
   std::size_t next = 0;
@@ -17,7 +17,7 @@ floe::v1::IceStepReply beam(const std::vector<int>& cuts, double lift = 0.0) {
       ++next;
     }
     r.mutable_ice()->add_id(k);
-    r.mutable_ice()->add_x(0.005 + 0.01 * k);
+    r.mutable_ice()->add_x(0.005 + 0.01 * k + drift);
     r.mutable_ice()->add_y(1.0 + lift);
     r.add_piece_of(piece);
   }
@@ -44,6 +44,27 @@ TEST(Breakup, EventsAndFractureLength) {
   ASSERT_EQ(t.pieces().size(), 3u);
   EXPECT_NEAR(t.pieces()[0].x_max - t.pieces()[0].x_min, 0.29, 1e-12);
   EXPECT_NEAR(t.heave_m(beam({}, 0.25)), 0.25, 1e-12);
+}
+
+// A floe that drifted 0.25 m before it broke: the event is where the crack is in the tank, the
+// fracture length is along the floe from its up-wave edge, as it was before the drift.
+TEST(Breakup, FractureLengthIsAlongTheFloeWhenItHasDrifted) {
+  floe::coordinator::BreakupTracker t;
+  t.start(beam({}), 0.01);
+  auto added = t.update(beam({60}, 0.0, 0.25), 1.5);
+  ASSERT_EQ(added.size(), 1u);
+  EXPECT_NEAR(added[0].x_m, 0.85, 1e-12);
+  EXPECT_NEAR(added[0].along_m, 0.60, 1e-12);
+  EXPECT_NEAR(t.fracture_length_m(), 0.60, 1e-12);
+  // The same crack, after the pieces drifted on, is not a new one.
+  EXPECT_TRUE(t.update(beam({60}, 0.0, 0.4), 1.6).empty());
+  // A tracker restored from a checkpoint keeps measuring along the initial floe.
+  floe::coordinator::BreakupTracker r;
+  r.restore(t.events(), t.up_wave_edge_m(), t.middle_id(), t.middle_y0(), t.merge_distance(), t.initial_x());
+  added = r.update(beam({30, 60}, 0.0, 0.5), 2.0);
+  ASSERT_EQ(added.size(), 1u);
+  EXPECT_NEAR(added[0].along_m, 0.30, 1e-12);
+  EXPECT_NEAR(r.fracture_length_m(), 0.60, 1e-12);
 }
 
 // Y_m of a pure sinusoid of amplitude a is 2a, whatever the phase of the windows.

@@ -29,7 +29,8 @@ TEST(CoordinatorCheckpoint, RoundTripsBitExactly) {
   c.state.fluid.set_dt_bound(1.0 / 3.0);
   c.state.fluid.mutable_forces_on_ice()->add_fx(std::nextafter(1.0, 2.0));
   c.state.ice.mutable_ice()->add_x(-0.0);
-  c.events = {{1.25, 3.5}};
+  c.events = {{1.25, 3.5, 0.75}};
+  c.initial_x = {{0, 2.75}, {7, 2.85}};
   c.columns = {"t_s", "n"};
   c.rows = {{0.0, 1.0}, {0.5, 16.0}};
   c.next_snapshot = 7;
@@ -43,5 +44,7 @@ TEST(CoordinatorCheckpoint, RoundTripsBitExactly) {
   EXPECT_EQ(r.rows, c.rows);
   EXPECT_EQ(r.next_snapshot, 7u);
   ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].along_m, 0.75);
+  EXPECT_EQ(r.initial_x, c.initial_x);
   std::filesystem::remove(file);
 }

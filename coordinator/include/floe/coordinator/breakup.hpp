@@ -2,7 +2,10 @@
 // Breakup diagnostics computed from the ice replies: pieces and their lengths, fracture
 // events (time and x of each new piece boundary), the fracture length measured from the
 // floe's up-wave (left) edge to the first break, and the heave of the floe's middle.
+// Positions along the floe are taken in its initial configuration (by particle id), so a floe
+// that drifts or pitches before it breaks still gets its fracture length along itself.
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "floe/v1/floe.pb.h"
@@ -17,7 +20,8 @@ struct PieceExtent {
 
 struct FractureEvent {
   double t_s = 0.0;
-  double x_m = 0.0;
+  double x_m = 0.0;      // where the boundary is at t_s (tank coordinates)
+  double along_m = 0.0;  // its distance from the up-wave edge along the floe as it was at t = 0
 };
 
 class BreakupTracker {
@@ -30,15 +34,18 @@ class BreakupTracker {
 
   const std::vector<PieceExtent>& pieces() const { return pieces_; }
   const std::vector<FractureEvent>& events() const { return events_; }
-  // x of the first break minus the initial up-wave edge; negative when unbroken.
+  // along_m of the first break; negative when unbroken.
   double fracture_length_m() const;
   double heave_m(const floe::v1::IceStepReply& ice) const;  // y of the middle particle - y0
   double up_wave_edge_m() const { return edge_x_; }
   bool started() const { return started_; }
 
-  // For checkpoints.
+  // For checkpoints. initial_x: (id, x at t = 0) of every ice particle; empty for a checkpoint
+  // written before it was kept (along_m then falls back to x - the initial edge).
   void restore(std::vector<FractureEvent> events, double edge_x, std::int64_t middle_id,
-               double middle_y0, double merge_distance);
+               double middle_y0, double merge_distance,
+               std::vector<std::pair<std::int64_t, double>> initial_x);
+  std::vector<std::pair<std::int64_t, double>> initial_x() const;
   std::int64_t middle_id() const { return middle_id_; }
   double middle_y0() const { return middle_y0_; }
   double merge_distance() const { return merge_; }
@@ -50,6 +57,7 @@ class BreakupTracker {
   double middle_y0_ = 0.0;
   std::vector<PieceExtent> pieces_;
   std::vector<FractureEvent> events_;
+  std::unordered_map<std::int64_t, double> x0_;  // id -> x at t = 0
 };
 
 // The paper's Y_m (Fig. 12): heave from trough to peak, averaged over the whole wave periods

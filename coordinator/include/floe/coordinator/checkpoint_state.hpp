@@ -16,6 +16,7 @@ struct CoordinatorCheckpoint {
   std::vector<FractureEvent> events;
   double edge_x = 0.0, middle_y0 = 0.0, merge_distance = 0.0;
   std::int64_t middle_id = -1;
+  std::vector<std::pair<std::int64_t, double>> initial_x;  // the ice's x at t = 0, by id
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
   std::uint32_t next_snapshot = 0;
