@@ -1,10 +1,12 @@
 # The demo: a solitary wave breaks a thin, weak floe in a short tank (coupled fluid + ice).
-# Small enough to finish in a few minutes on 2 cores. The tank is short (3 m) and closed; as in
-# the paper's convergence runs (Section 5.1.1) the run goes on only until shortly after the
-# floe has broken (run.stop_after_fracture), before the reflection from the far wall returns.
+# Small enough to finish in about a minute on 2 cores. The tank is short (3 m) and closed. The
+# wave's crest yields the floe in bending about 0.45 m from its up-wave edge at t ~ 1.7 s (plastic
+# strain past the paper's 0.1); the crack opens into two pieces at t ~ 2.6 s, while the wave
+# reflected from the far wall (3 m) comes back. As in the paper's convergence runs (Section
+# 5.1.1) the run stops shortly after the floe has broken (run.stop_after_fracture).
 run:
   name: default
-  t_end: 2.5                # s, at most
+  t_end: 3.0                # s, at most
   stop_after_fracture: 0.05 # s after the first fracture event
   output_interval: 0.1      # s between particle snapshots
   checkpoint_every: 2000    # macro steps
@@ -14,6 +16,10 @@ fluid:
   h_over_dx: 2.0             # the square start lattice is stable under pressure near 2.0 (docs/fluid-model.md)
   delta: 0.1                # delta-SPH (Eq. 9)
   alpha: 0.02               # artificial viscosity (Eq. 10)
+  ice_interface:
+    alpha: 0.1              # the fluid-ice pairs' viscosity, as in the paper cases: with 0.02 the water
+                            # the wave leaves on the floe's corner is pumped by the frozen force and
+                            # crushes single particles off it (docs/coupling.md)
   tank:
     length: 3.0             # m
     height: 0.5

@@ -154,3 +154,31 @@ TEST(StrandedWater, AColumnOnTheFloeCornerStaysCalmWithTheInterfaceViscosity) {
   fs::remove_all(calm);
   fs::remove_all(pumped);
 }
+
+// The README's first command runs cases/default.yaml: the wave must break the floe in bending
+// into two real pieces (no particle crushed off on its own), about 0.44 m from its up-wave edge.
+TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
+  const fs::path out = fs::temp_directory_path() / ("floe_val_demo_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  ASSERT_EQ(run("run " + std::string(FLOE_SOURCE_DIR) + "/cases/default.yaml --in-process --no-progress --no-plots --out " +
+                    out.string(),
+                out.string() + ".log"),
+            0)
+      << slurp(out.string() + ".log");
+  const std::string summary = slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"pieces\": 2"), std::string::npos) << summary;
+  const auto at = summary.find("\"fracture_length_m\": ");
+  ASSERT_NE(at, std::string::npos);
+  const double length = std::stod(summary.substr(at + 21));
+  EXPECT_GT(length, 0.35);
+  EXPECT_LT(length, 0.55);
+  const auto lengths = summary.find("\"piece_lengths_m\": [");
+  ASSERT_NE(lengths, std::string::npos);
+  std::istringstream in(summary.substr(lengths + 20));
+  double a = 0, b = 0;
+  char comma = 0;
+  in >> a >> comma >> b;
+  EXPECT_GT(std::min(a, b), 0.3) << "a piece of " << std::min(a, b) << " m";
+  EXPECT_NEAR(a + b, 1.0, 0.02);
+  fs::remove_all(out);
+}
