@@ -85,54 +85,66 @@ void run_coupled(benchmark::State& state, bool in_process) {
 void BM_CoupledServices(benchmark::State& state) { run_coupled(state, false); }
 void BM_CoupledInProcess(benchmark::State& state) { run_coupled(state, true); }
 
-void BM_CoupledServicesOverInProcess(benchmark::State& state) {
-  std::vector<double> ratio, loop_ratio, bus_fraction;
-  double in_process_total = 0.0, services_total = 0.0;
-  bool services_first = false;
+struct Mode {
+  bool in_process = false;
+  std::string schedule = "serial_frozen_force";
+};
+
+// Interleaved pairs (base, other), alternating which runs first, so that a drift of the
+// machine's speed over the benchmark (another tenant, the host's clock) moves both alike.
+// False (and the state marked) if a run failed.
+bool run_pairs(benchmark::State& state, const Mode& base, const Mode& other,
+               std::vector<std::pair<Measured, Measured>>& pairs) {
+  bool other_first = false;
   for (auto _ : state) {
-    // Alternate which mode of a pair runs first, so a drift of the machine's speed over the
-    // benchmark (another tenant, the host's clock) moves both modes alike.
     Measured a, b;
-    const bool ok = services_first ? run_once(false, b) && run_once(true, a) : run_once(true, a) && run_once(false, b);
+    const bool ok = other_first ? run_once(other.in_process, b, other.schedule) && run_once(base.in_process, a, base.schedule)
+                                : run_once(base.in_process, a, base.schedule) && run_once(other.in_process, b, other.schedule);
     if (!ok) {
       state.SkipWithError("a coupled run failed; see its summary.json");
-      return;
+      return false;
     }
-    services_first = !services_first;
+    other_first = !other_first;
+    pairs.emplace_back(a, b);
+  }
+  return true;
+}
+
+// name = the median of v; name_min, name_max its range.
+void spread(benchmark::State& state, const std::string& name, const std::vector<double>& v) {
+  state.counters[name] = median(v);
+  state.counters[name + "_min"] = *std::min_element(v.begin(), v.end());
+  state.counters[name + "_max"] = *std::max_element(v.begin(), v.end());
+}
+
+void BM_CoupledServicesOverInProcess(benchmark::State& state) {
+  std::vector<std::pair<Measured, Measured>> pairs;
+  if (!run_pairs(state, Mode{true}, Mode{false}, pairs)) return;
+  std::vector<double> ratio, loop_ratio, bus_fraction;
+  double in_process_total = 0.0, services_total = 0.0;
+  for (const auto& [a, b] : pairs) {
     ratio.push_back(b.wall / a.wall);
     loop_ratio.push_back(b.loop / a.loop);
     bus_fraction.push_back(b.bus / b.wall);
     in_process_total += a.wall;
     services_total += b.wall;
   }
-  state.counters["wall_ratio"] = median(ratio);
+  spread(state, "wall_ratio", ratio);
   state.counters["loop_ratio"] = median(loop_ratio);
   state.counters["wall_ratio_of_totals"] = services_total / in_process_total;
-  state.counters["wall_ratio_min"] = *std::min_element(ratio.begin(), ratio.end());
-  state.counters["wall_ratio_max"] = *std::max_element(ratio.begin(), ratio.end());
   state.counters["bus_fraction"] = median(bus_fraction);
 }
 
 void BM_ConcurrentOverSerial(benchmark::State& state) {
+  std::vector<std::pair<Measured, Measured>> pairs;
+  if (!run_pairs(state, Mode{false}, Mode{false, "concurrent"}, pairs)) return;
   std::vector<double> wall_ratio, loop_ratio;
-  bool concurrent_first = false;
-  for (auto _ : state) {
-    Measured serial, concurrent;
-    const bool ok = concurrent_first
-                        ? run_once(false, concurrent, "concurrent") && run_once(false, serial)
-                        : run_once(false, serial) && run_once(false, concurrent, "concurrent");
-    if (!ok) {
-      state.SkipWithError("a coupled run failed; see its summary.json");
-      return;
-    }
-    concurrent_first = !concurrent_first;
+  for (const auto& [serial, concurrent] : pairs) {
     wall_ratio.push_back(concurrent.wall / serial.wall);
     loop_ratio.push_back(concurrent.loop / serial.loop);
   }
   state.counters["wall_ratio"] = median(wall_ratio);
-  state.counters["loop_ratio"] = median(loop_ratio);
-  state.counters["loop_ratio_min"] = *std::min_element(loop_ratio.begin(), loop_ratio.end());
-  state.counters["loop_ratio_max"] = *std::max_element(loop_ratio.begin(), loop_ratio.end());
+  spread(state, "loop_ratio", loop_ratio);
 }
 
 }  // namespace
