@@ -4,14 +4,16 @@
   /usr/bin/python3 tools/yield_events.py RUN_DIR [--window 0.2] [--jump 0.05] [--from T]
 
 For the first plastic strain, the first step past 0.1 (the paper's breakup indicator) and every
-later rise of the largest accumulated plastic strain by more than --jump within --window: the
+later rise of the largest accumulated plastic strain by more than --jump within --window (the
+step where the rise is complete; the next is looked for a window later): the
 time, and over the --window before it the closest fluid-ice approach (in dx), the largest
 near-ice fluid and dummy pressures, each with its time, and the rms of the fast part of the
-fluid force on the floe (oscillations quicker than 0.05 sqrt(D/g), where the coupling's
-flexural instability shows first). The same quantities over the rest of the
-run (from --from, default the wavemaker's start) give the baseline: if the yield follows an
-approach or a pressure far outside it, a local impulse, not the wave's bending, started it.
-Also the largest principal stress of the floe, where it was (from the up-wave edge) and when.
+fluid force on the floe (oscillations quicker than 0.05 sqrt(D/g), where water stranded on the
+floe shows first, docs/coupling.md). The same quantities over the run before the first yield
+(from --from, default the wavemaker's start, to a window before it) give the baseline: if the
+yield follows an approach, a pressure or a fast force far outside it, a local event, not the
+wave's bending, started it. Also the largest principal stress of the floe before the first
+yield, where it was (along the floe from its up-wave edge as it lay at t = 0) and when.
 Times in sqrt(D/g), lengths in D; D from the run's case.yaml. Needs the per-step columns
 fluid_ice_gap_min_over_dx, fluid_near_ice_fluid_pressure_max_Pa, fluid_dummy_pressure_max_Pa,
 ice_max_principal_stress_Pa and ice_max_principal_stress_x_m (runs from before they were added
@@ -69,16 +71,11 @@ def read_series(run):
 
 
 def high_pass(values, t, span):
-    """values minus their centred running mean over `span` (in the units of t)."""
-    if len(t) < 3:
-        return values - values.mean()
-    steps = max(3, int(round(span / np.median(np.diff(t)))) | 1)  # odd, at least 3 rows
-    if len(values) < steps:
-        return values - values.mean()
+    """values minus their mean over the rows within span/2 of each row's time (macro steps
+    shrink in impacts, so the window is in time, not in rows)."""
     c = np.concatenate([[0.0], np.cumsum(values)])
-    half = steps // 2
-    lo = np.clip(np.arange(len(values)) - half, 0, len(values))
-    hi = np.clip(np.arange(len(values)) + half + 1, 0, len(values))
+    lo = np.searchsorted(t, t - 0.5 * span, side="left")
+    hi = np.searchsorted(t, t + 0.5 * span, side="right")
     return values - (c[hi] - c[lo]) / (hi - lo)
 
 
@@ -88,11 +85,14 @@ def window_stats(s, mask):
     idx = np.flatnonzero(mask)
     if idx.size == 0:
         return None
+    # NaN: no fluid near the ice at that step (a floe out of the water), not a contact.
     gap = s["fluid_ice_gap_min_over_dx"][idx]
     pf = s["fluid_near_ice_fluid_pressure_max_Pa"][idx]
     pd = s["fluid_dummy_pressure_max_Pa"][idx]
-    return {"gap": (gap.min(), idx[gap.argmin()]), "p_fluid": (pf.max(), idx[pf.argmax()]),
-            "p_dummy": (pd.max(), idx[pd.argmax()]), "p_fluid_median": float(np.median(pf)),
+    if np.isnan(gap).all():
+        return None
+    return {"gap": (np.nanmin(gap), idx[np.nanargmin(gap)]), "p_fluid": (np.nanmax(pf), idx[np.nanargmax(pf)]),
+            "p_dummy": (np.nanmax(pd), idx[np.nanargmax(pd)]), "p_fluid_median": float(np.nanmedian(pf)),
             "fast": float(np.sqrt(np.mean(s["fast_force"][idx] ** 2)))}
 
 
@@ -106,13 +106,17 @@ def events(s, window, jump):
     past = np.flatnonzero(eps >= 0.1)
     if past.size:
         out.append(("strain past 0.1", past[0]))
-        k = past[0]
+        # The rise over the window ending at each row; after an event the next is looked for
+        # a window later, so one rise is one event.
+        rise = eps - eps[np.searchsorted(t, t - window, side="left")]
+        last = t[past[0]]
         while True:
-            later = np.flatnonzero((t > t[k] + window) & (eps > eps[k] + jump))
+            later = np.flatnonzero((t >= last + window) & (rise > jump))
             if not later.size:
                 break
             k = later[0]
             out.append((f"strain rose by > {jump}", k))
+            last = t[k]
     return out
 
 
@@ -131,8 +135,14 @@ def main():
         t0 = a.t0
     elif isinstance(start, str) and start.strip().endswith("sqrt(D/g)"):
         t0 = float(start.split()[0])
+    elif isinstance(start, str) and start.strip().endswith(" s"):
+        t0 = float(start.split()[0]) / unit
     else:
-        t0 = float(start or 0.0) / unit  # seconds
+        try:
+            t0 = float(start or 0.0) / unit  # seconds
+        except ValueError:
+            sys.exit(f"yield_events: fluid.wavemaker.start_time '{start}' in {a.run}/case.yaml: expected seconds, "
+                     "'N s' or 'N sqrt(D/g)'; give the baseline start with --from")
     t = s["t"]
     # The coupling's flexural instability shows first as a fast oscillation of the fluid force
     # on the floe (docs/validation-notes.md); slower than FAST_SPAN it is the wave's own load.
@@ -141,6 +151,8 @@ def main():
     found = events(s, a.window, a.jump)
     first_yield_t = t[found[0][1]] if found else np.inf
     base = window_stats(s, (t >= t0) & (t < first_yield_t - a.window))
+    if base is None and np.any((t >= t0) & (t < first_yield_t - a.window)):
+        print("baseline: no fluid near the ice")
     if base:
         print(f"baseline t = {t0:.2f} to {min(first_yield_t - a.window, t[-1]):.2f}: closest approach "
               f"{base['gap'][0]:.3f} dx at t = {t[base['gap'][1]]:.3f}; near-ice fluid pressure median "
@@ -148,11 +160,14 @@ def main():
               f"largest dummy pressure {base['p_dummy'][0]:.0f} Pa at t = {t[base['p_dummy'][1]]:.3f}; "
               f"fast force rms {base['fast']:.3g} N/m")
     sig = s["ice_max_principal_stress_Pa"]
+    # Along the floe as it lay at t = 0 where the run wrote it; else the tank x from the initial edge.
+    along = s["ice_max_principal_stress_along_m"] if "ice_max_principal_stress_along_m" in s \
+        else s["ice_max_principal_stress_x_m"] - edge
     pre = np.flatnonzero((t >= t0) & (t < first_yield_t))
     if pre.size:
         k = pre[sig[pre].argmax()]
         print(f"largest principal stress before the first yield: {sig[k] / 1e3:.1f} kPa at "
-              f"{(s['ice_max_principal_stress_x_m'][k] - edge) / depth:.2f} D from the edge, t = {t[k]:.3f}")
+              f"{along[k] / depth:.2f} D from the edge, t = {t[k]:.3f}")
     if not found:
         print("no plastic strain yet")
         return 0
@@ -160,10 +175,13 @@ def main():
           "p_dummy Pa (t)   fast force N/m | sigma_1 kPa at x/D")
     for name, k in found:
         w = window_stats(s, (t >= t[k] - a.window) & (t <= t[k]))
+        if w is None:
+            print(f"{name:24s} {t[k]:8.3f} {s['max_plastic_strain'][k]:7.3g} | no fluid near the ice in the window")
+            continue
         print(f"{name:24s} {t[k]:8.3f} {s['max_plastic_strain'][k]:7.3g} | {w['gap'][0]:6.3f} ({t[w['gap'][1]]:.3f})  "
               f"{w['p_fluid'][0]:8.0f} ({t[w['p_fluid'][1]]:.3f})  {w['p_dummy'][0]:8.0f} ({t[w['p_dummy'][1]]:.3f})  "
               f"{w['fast']:9.3g} | "
-              f"{sig[k] / 1e3:5.1f} at {(s['ice_max_principal_stress_x_m'][k] - edge) / depth:.2f}")
+              f"{sig[k] / 1e3:5.1f} at {along[k] / depth:.2f}")
     return 0
 
 

@@ -39,7 +39,8 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
   std::vector<FractureEvent> added;
   const auto& b = ice.ice();
   std::map<std::int64_t, PieceExtent> by_piece;
-  std::map<std::int64_t, std::pair<double, double>> initial_extent;  // piece -> x0 range
+  std::map<std::int64_t, std::pair<double, double>> initial_extent;  // piece -> its x range at t = 0
+  std::map<std::int64_t, bool> all_known;                            // every particle has an x at t = 0
   const bool have_pieces = ice.piece_of_size() == b.x_size();
   for (int k = 0; k < b.x_size(); ++k) {
     const std::int64_t piece = have_pieces ? ice.piece_of(k) : 0;
@@ -48,6 +49,7 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
     it->second.x_max = std::max(it->second.x_max, b.x(k));
     it->second.particles += 1;
     const auto x0 = x0_.find(b.id(k));
+    all_known.try_emplace(piece, true).first->second &= x0 != x0_.end();
     if (x0 != x0_.end()) {
       auto [r, first] = initial_extent.try_emplace(piece, x0->second, x0->second);
       r->second.first = std::min(r->second.first, x0->second);
@@ -58,14 +60,31 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
   for (auto& [id, ext] : by_piece) pieces_.push_back(ext);
   std::sort(pieces_.begin(), pieces_.end(),
             [](const PieceExtent& a, const PieceExtent& c) { return a.x_min < c.x_min; });
-  // A boundary between neighbouring pieces along x is a crack; it is new when no earlier
-  // event lies within the merge distance (along the floe).
-  for (std::size_t k = 1; k < pieces_.size(); ++k) {
-    const double x = 0.5 * (pieces_[k - 1].x_max + pieces_[k].x_min);
-    const auto left = initial_extent.find(pieces_[k - 1].piece), right = initial_extent.find(pieces_[k].piece);
-    const double along = left != initial_extent.end() && right != initial_extent.end()
-                             ? 0.5 * (left->second.second + right->second.first) - edge_x_
-                             : x - edge_x_;
+  // Cracks are found in the floe as it lay at t = 0 (the current positions when that is not
+  // known): pieces ordered by where they started; a piece whose range lies inside another's (a
+  // particle crushed off a corner, a chip off a face) is no crack across the floe. Between
+  // consecutive remaining pieces lies a crack; it is new when no earlier one lies within the
+  // merge distance.
+  struct Span {
+    double a0, b0;  // along the initial floe
+    const PieceExtent* now;
+  };
+  std::vector<Span> spans;
+  for (const auto& p : pieces_) {
+    const bool known = all_known[p.piece];
+    const auto& r = initial_extent[p.piece];
+    spans.push_back({known ? r.first : p.x_min, known ? r.second : p.x_max, &p});
+  }
+  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& c) {
+    return a.a0 != c.a0 ? a.a0 < c.a0 : a.b0 != c.b0 ? a.b0 > c.b0 : a.now->piece < c.now->piece;
+  });
+  std::vector<Span> across;
+  for (const auto& sp : spans)
+    if (across.empty() || sp.b0 > across.back().b0) across.push_back(sp);
+  for (std::size_t k = 1; k < across.size(); ++k) {
+    const Span &left = across[k - 1], &right = across[k];
+    const double along = 0.5 * (left.b0 + right.a0) - edge_x_;
+    const double x = 0.5 * (left.now->x_max + right.now->x_min);
     const bool known = std::any_of(events_.begin(), events_.end(),
                                    [&](const FractureEvent& e) { return std::abs(e.along_m - along) < merge_; });
     if (!known) {

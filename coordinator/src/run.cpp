@@ -84,23 +84,6 @@ double scalar(const google::protobuf::RepeatedPtrField<floe::v1::Scalar>& list, 
   return fallback;
 }
 
-// Wall-clock diagnostics are not part of the (deterministic) time series.
-bool is_wall_clock(const std::string& name) {
-  return name.size() > 7 && name.compare(name.size() - 7, 7, "_wall_s") == 0;
-}
-
-// Removes the wall-clock diagnostics from a reply, so the coupling state (and checkpoints)
-// hold only deterministic values; returns their sum.
-double take_wall_clock(google::protobuf::RepeatedPtrField<floe::v1::Scalar>& list) {
-  double sum = 0.0;
-  for (int k = list.size() - 1; k >= 0; --k)
-    if (is_wall_clock(list.Get(k).name())) {
-      sum += list.Get(k).value();
-      list.DeleteSubrange(k, 1);
-    }
-  return sum;
-}
-
 // Adds the seconds of its scope to a sum.
 class TimeInto {
  public:
@@ -160,10 +143,11 @@ class Run {
   bool ended_after_fracture_ = false;
   double next_output_s_ = 0.0;
   std::string last_checkpoint_ = "none";
-  double handler_seconds_ = 0.0;
-  // The solvers' own step times (their handlers, as they report them) and the wall of the
-  // macro-step loop, so the cost of a mode can be told from its set-up.
-  double fluid_step_seconds_ = 0.0, ice_step_seconds_ = 0.0, loop_seconds_ = 0.0;
+  double handler_seconds_ = 0.0;  // snapshots and checkpoints: the services' work, not messaging
+  // The wall of the macro-step loop and the solvers' own step time within it, so that the cost
+  // of a mode can be told from its set-up.
+  double loop_seconds_ = 0.0;
+  double fluid_handler_at_loop_ = 0.0, ice_handler_at_loop_ = 0.0;
 };
 
 void Run::start_peers() {
@@ -225,10 +209,10 @@ void Run::start_peers() {
 void Run::collect_diagnostic_names() {
   if (peers_.fluid)
     for (const auto& s : state_.fluid.diagnostics())
-      if (!is_wall_clock(s.name())) fluid_diag_.push_back(s.name());
+      fluid_diag_.push_back(s.name());
   if (peers_.ice)
     for (const auto& s : state_.ice.diagnostics())
-      if (!is_wall_clock(s.name())) ice_diag_.push_back(s.name());
+      ice_diag_.push_back(s.name());
 }
 
 std::vector<std::string> Run::make_columns() const {
@@ -251,11 +235,6 @@ std::vector<std::string> Run::make_columns() const {
 }
 
 void Run::record_row() {
-  const double ice_s = take_wall_clock(*state_.ice.mutable_diagnostics());
-  const double fluid_s = take_wall_clock(*state_.fluid.mutable_diagnostics());
-  handler_seconds_ += ice_s + fluid_s;
-  ice_step_seconds_ += ice_s;
-  fluid_step_seconds_ += fluid_s;
   std::vector<double> row = {state_.time_s, static_cast<double>(state_.macro_step), static_cast<double>(state_.n),
                              state_.dt_fluid, state_.dt_ice, peers_.fluid ? state_.fluid.dt_bound() : 0.0,
                              peers_.ice ? state_.ice.dt_bound() : 0.0,
@@ -399,14 +378,19 @@ void Run::write_summary(const std::string& status, const std::string& error) {
                          .set("fluid", Json::integer(static_cast<long long>(state_.fluid.particles())))
                          .set("ice", Json::integer(state_.ice.ice().id_size())));
   const double wall = seconds_since(start_);
-  double round_trip = 0;
+  double round_trip = 0, handler = handler_seconds_;
   for (Peer* p : {peers_.fluid, peers_.ice})
-    if (p) round_trip += p->round_trip_seconds();
-  const double bus_seconds = opt_.in_process ? 0.0 : std::max(0.0, round_trip - handler_seconds_);
+    if (p) {
+      round_trip += p->round_trip_seconds();
+      handler += p->handler_seconds();
+    }
+  const double bus_seconds = opt_.in_process ? 0.0 : std::max(0.0, round_trip - handler);
+  const double fluid_step = peers_.fluid ? peers_.fluid->handler_seconds() - fluid_handler_at_loop_ : 0.0;
+  const double ice_step = peers_.ice ? peers_.ice->handler_seconds() - ice_handler_at_loop_ : 0.0;
   j.set("wall_seconds", Json::number(wall));
   j.set("bus_seconds", Json::number(bus_seconds));
   j.set("loop_seconds", Json::number(loop_seconds_));
-  j.set("step_seconds", Json::object().set("fluid", Json::number(fluid_step_seconds_)).set("ice", Json::number(ice_step_seconds_)));
+  j.set("step_seconds", Json::object().set("fluid", Json::number(fluid_step)).set("ice", Json::number(ice_step)));
   j.set("pieces", Json::integer(peers_.ice ? state_.ice.pieces() : 0));
   Json events = Json::array();
   for (const auto& e : breakup_.events())
@@ -483,6 +467,8 @@ int Run::execute() {
     const std::uint64_t first_step = state_.macro_step;
     const double eps = 1e-12 * case_.run.t_end_s;
     const TimeInto loop_time(loop_seconds_);
+    fluid_handler_at_loop_ = peers_.fluid ? peers_.fluid->handler_seconds() : 0.0;
+    ice_handler_at_loop_ = peers_.ice ? peers_.ice->handler_seconds() : 0.0;
     while (state_.time_s < case_.run.t_end_s - eps) {
       schedule->advance(state_, peers_, case_.run);
       if (peers_.ice) breakup_.update(state_.ice, state_.time_s);

@@ -73,7 +73,7 @@ void Interface::prepare(const FluidView& fluid) {
     double gap2 = INFINITY, p_at_gap = 0.0, p_max = -INFINITY;
     fluid.grid->for_each_near(xi.x, xi.y, support, [&](std::uint32_t f, double, double, double r2) {
       const Vec2 xf{fluid.x[f], fluid.y[f]};
-      if (r2 < gap2) {
+      if (r2 < gap2 || (r2 == gap2 && fluid.p[f] > p_at_gap)) {  // ties: independent of storage order
         gap2 = r2;
         p_at_gap = fluid.p[f];
       }
@@ -171,16 +171,17 @@ void Interface::prepare(const FluidView& fluid) {
 
 InterfaceStats Interface::stats() const {
   InterfaceStats s;
-  double gap2 = INFINITY, p_max = -INFINITY, p_dum_max = -INFINITY;
+  double gap2 = INFINITY, p_max = -INFINITY, p_dum_max = -INFINITY, p_at = -INFINITY;
   for (std::size_t i = 0; i < gap2_.size(); ++i) {
-    if (gap2_[i] < gap2) {
+    if (gap2_[i] < gap2 || (gap2_[i] == gap2 && p_at_gap_[i] > p_at)) {
       gap2 = gap2_[i];
-      s.fluid_pressure_at_min_gap = p_at_gap_[i];
+      p_at = p_at_gap_[i];
     }
     p_max = std::max(p_max, p_max_[i]);
     if (std::isfinite(gap2_[i])) p_dum_max = std::max(p_dum_max, p_dum_[i]);
   }
-  if (!std::isfinite(gap2)) return s;
+  if (!std::isfinite(gap2)) return {NAN, NAN, NAN, NAN};  // no fluid near the ice: no gap to report
+  s.fluid_pressure_at_min_gap = p_at;
   s.min_gap = std::sqrt(gap2);
   s.max_fluid_pressure = p_max;
   s.max_dummy_pressure = p_dum_max;

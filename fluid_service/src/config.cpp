@@ -27,6 +27,17 @@ bool fits(double length, double dx) {
 
 }  // namespace
 
+SiteRange lattice_sites(const FluidConfig::Region& r, double dx) {
+  // Site i is inside when x0 <= (i + 1/2) dx <= x1, to within round-off of the lattice.
+  const double eps = 1e-9;
+  SiteRange s;
+  s.i0 = std::lround(std::ceil(r.x0 / dx - 0.5 - eps));
+  s.i1 = std::lround(std::floor(r.x1 / dx - 0.5 + eps));
+  s.j0 = std::lround(std::ceil(r.y0 / dx - 0.5 - eps));
+  s.j1 = std::lround(std::floor(r.y1 / dx - 0.5 + eps));
+  return s;
+}
+
 void validate(const FluidConfig& c, const std::string& file) {
   auto positive = [&](double v, const char* key) {
     if (!(v > 0.0) || !std::isfinite(v)) fail(file, key, "must be a positive number, got " + num(v));
@@ -75,10 +86,14 @@ void validate(const FluidConfig& c, const std::string& file) {
     if (b.y0 < c.depth * (1.0 - 1e-12) && b.x0 < c.water_x0 + c.water_length && b.x1 > c.water_x0)
       fail(file, key, "overlaps the water block; expected y0 >= water.depth = " + num(c.depth) + " over it");
     if (c.lattice != Lattice::square) fail(file, key, "needs lattice: square (its particles sit on the dx lattice)");
-    const double ix0 = std::ceil(b.x0 / c.dx - 0.5), ix1 = std::floor(b.x1 / c.dx - 0.5);
-    const double iy0 = std::ceil(b.y0 / c.dx - 0.5), iy1 = std::floor(b.y1 / c.dx - 0.5);
-    if (ix1 < ix0 || iy1 < iy0)
+    const SiteRange r = lattice_sites(b, c.dx);
+    if (r.empty())
       fail(file, key, "holds no lattice site ((i + 1/2) dx, (j + 1/2) dx); make it at least dx = " + num(c.dx) + " wide and high");
+    for (std::size_t k = 0; k < i; ++k) {
+      const SiteRange o = lattice_sites(c.water_blocks[k], c.dx);
+      if (r.i0 <= o.i1 && o.i0 <= r.i1 && r.j0 <= o.j1 && o.j0 <= r.j1)
+        fail(file, key, "shares lattice sites with water.blocks[" + std::to_string(k) + "]; expected blocks apart");
+    }
   }
   if (c.tank_length / c.dx > 4.0e6 || c.tank_height / c.dx > 4.0e6)
     fail(file, "dx", "too small for the tank");
@@ -205,7 +220,8 @@ FluidConfig parse_fluid_section(const config::Section& f, const config::Section&
     c.ice_max_distance_ratio = ii->positive("max_distance_ratio", 1.5);
     if (ii->has("alpha")) {
       c.ice_alpha = ii->non_negative("alpha", 0.0);
-      if (c.ice_alpha > 1.0) ii->fail("alpha", "must lie in [0, 1] (the fluid-ice pairs' Monaghan viscosity)");
+      if (c.ice_alpha > 1.0)
+        ii->fail("alpha", "must lie in [0, 1] (the fluid-ice pairs' Monaghan viscosity), got " + num(c.ice_alpha));
     }
   }
 

@@ -51,10 +51,11 @@ void FluidSolver::build_particles() {
   }
   const std::size_t in_block = water_x.size();
   // Extra blocks (drops, films): lattice sites ((i + 1/2) dx, (j + 1/2) dx) inside each box.
-  for (const auto& b : cfg_.water_blocks)
-    for (long j = std::lround(std::ceil(b.y0 / dx - 0.5)); (static_cast<double>(j) + 0.5) * dx <= b.y1; ++j)
-      for (long i = std::lround(std::ceil(b.x0 / dx - 0.5)); (static_cast<double>(i) + 0.5) * dx <= b.x1; ++i)
-        place((static_cast<double>(i) + 0.5) * dx, (static_cast<double>(j) + 0.5) * dx);
+  for (const auto& b : cfg_.water_blocks) {
+    const SiteRange r = lattice_sites(b, dx);
+    for (long j = r.j0; j <= r.j1; ++j)
+      for (long i = r.i0; i <= r.i1; ++i) place((static_cast<double>(i) + 0.5) * dx, (static_cast<double>(j) + 0.5) * dx);
+  }
   fp_.resize(water_x.size());
   for (std::size_t k = 0; k < water_x.size(); ++k) {
     fp_.id[k] = static_cast<std::int64_t>(k);

@@ -67,6 +67,45 @@ TEST(Breakup, FractureLengthIsAlongTheFloeWhenItHasDrifted) {
   EXPECT_NEAR(r.fracture_length_m(), 0.60, 1e-12);
 }
 
+// Particles crushed off the floe's corners are pieces, but no crack across it: the old
+// pairing by current x put a "crack" in the middle of an unbroken floe.
+TEST(Breakup, ParticlesCrushedOffACornerAreNoCrack) {
+  floe::coordinator::BreakupTracker t;
+  floe::v1::IceStepReply two_rows;
+  for (int k = 0; k < 200; ++k) {
+    two_rows.mutable_ice()->add_id(k);
+    two_rows.mutable_ice()->add_x(0.005 + 0.01 * (k % 100));
+    two_rows.mutable_ice()->add_y(k < 100 ? 1.0 : 1.01);
+    two_rows.add_piece_of(0);
+  }
+  t.start(two_rows, 0.01);
+  auto chipped = two_rows;
+  chipped.set_piece_of(100, 100);  // the top particle over the up-wave edge
+  chipped.mutable_ice()->set_x(100, 0.02);  // and it moved a little along the floe
+  chipped.set_piece_of(199, 199);  // the top particle at the down-wave end
+  EXPECT_TRUE(t.update(chipped, 1.0).empty());
+  EXPECT_EQ(t.pieces().size(), 3u);
+  EXPECT_LT(t.fracture_length_m(), 0.0);
+  // A real crack later is found, at its place along the floe.
+  for (int k = 0; k < 200; ++k)
+    if (k % 100 >= 60 && k != 199) chipped.set_piece_of(k, 60);
+  const auto added = t.update(chipped, 2.0);
+  ASSERT_EQ(added.size(), 1u);
+  EXPECT_NEAR(added[0].along_m, 0.60, 1e-12);
+}
+
+// The pieces swapped places in the tank (the up-wave one drifted past the other): the crack is
+// still where it was in the floe.
+TEST(Breakup, ACrackStaysWhereItIsInTheFloeWhenThePiecesSwap) {
+  floe::coordinator::BreakupTracker t;
+  t.start(beam({}), 0.01);
+  auto r = beam({60});
+  for (int k = 0; k < 60; ++k) r.mutable_ice()->set_x(k, r.ice().x(k) + 1.0);  // left piece now right
+  const auto added = t.update(r, 1.0);
+  ASSERT_EQ(added.size(), 1u);
+  EXPECT_NEAR(added[0].along_m, 0.60, 1e-12);
+}
+
 // Y_m of a pure sinusoid of amplitude a is 2a, whatever the phase of the windows.
 TEST(Breakup, TroughToPeakOfASinusoid) {
   std::vector<double> t, y;

@@ -147,7 +147,9 @@ TEST(StrandedWater, AColumnOnTheFloeCornerStaysCalmWithTheInterfaceViscosity) {
         << slurp(out.string() + ".log");
   }
   // Hydrostatic at the floe's bottom is rho g 0.0445 D = 175 Pa; the start adds a transient.
-  EXPECT_LT(largest(calm / "timeseries.csv", "fluid_near_ice_fluid_pressure_max_Pa"), 1000.0);
+  const double calm_pressure = largest(calm / "timeseries.csv", "fluid_near_ice_fluid_pressure_max_Pa");
+  EXPECT_GT(calm_pressure, 100.0) << "no near-ice pressure column, or no water at the floe";
+  EXPECT_LT(calm_pressure, 1000.0);
   EXPECT_EQ(largest(calm / "timeseries.csv", "max_plastic_strain"), 0.0);
   EXPECT_GT(largest(pumped / "timeseries.csv", "fluid_near_ice_fluid_pressure_max_Pa"), 10000.0);
   EXPECT_GT(largest(pumped / "timeseries.csv", "max_plastic_strain"), 0.1);
@@ -166,7 +168,7 @@ TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
             0)
       << slurp(out.string() + ".log");
   const std::string summary = slurp(out / "summary.json");
-  EXPECT_NE(summary.find("\"pieces\": 2"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"pieces\": 2,"), std::string::npos) << summary;
   const auto at = summary.find("\"fracture_length_m\": ");
   ASSERT_NE(at, std::string::npos);
   const double length = std::stod(summary.substr(at + 21));

@@ -1,6 +1,9 @@
 // summary.json writer and the coordinator checkpoint round trip.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include <cmath>
 #include <filesystem>
 
@@ -46,5 +49,42 @@ TEST(CoordinatorCheckpoint, RoundTripsBitExactly) {
   ASSERT_EQ(r.events.size(), 1u);
   EXPECT_EQ(r.events[0].along_m, 0.75);
   EXPECT_EQ(r.initial_x, c.initial_x);
+  std::filesystem::remove(file);
+}
+
+// A checkpoint written before the fracture events carried along_m (version 1) still loads: its
+// events get along_m = x_m - the initial edge, what version 1 measured, and no initial x.
+TEST(CoordinatorCheckpoint, VersionOneStillLoads) {
+  CoordinatorCheckpoint c;
+  c.state.macro_step = 9;
+  c.events = {{1.25, 3.5, 0.0}};
+  c.edge_x = 3.0;
+  c.columns = {"t_s"};
+  c.rows = {{0.5}};
+  const auto file = std::filesystem::temp_directory_path() / "floe_ckpt_v1_test.bin";
+  save_coordinator_checkpoint(file, c);
+  // Rewrite it as version 1: magic ...P1, events without along_m, no initial-x table.
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[7] = '1';
+  const std::string ice = c.state.ice.SerializeAsString(), fluid = c.state.fluid.SerializeAsString();
+  const std::size_t events_at = 8 + 8 + 8 + 8 + 4 + 8 + 8 + (8 + ice.size()) + (8 + fluid.size());
+  const std::size_t event_0 = events_at + 8;
+  bytes.erase(event_0 + 16, 8 + 8);  // along_m of the one event, and the initial-x count (0)
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << bytes;
+  }
+  const auto r = load_coordinator_checkpoint(file);
+  EXPECT_EQ(r.state.macro_step, 9u);
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].x_m, 3.5);
+  EXPECT_EQ(r.events[0].along_m, 0.5);
+  EXPECT_TRUE(r.initial_x.empty());
+  EXPECT_EQ(r.edge_x, 3.0);
+  EXPECT_EQ(r.rows, c.rows);
   std::filesystem::remove(file);
 }

@@ -287,7 +287,7 @@ TEST(InterfaceStats, FindTheClosestApproachAndThePressureThere) {
   }
   coupling::Interface itf(params(h, dx, DummyPressureModel::zhang_eq32));
   itf.set_ice(ice);
-  EXPECT_EQ(itf.stats().min_gap, 0.0);  // nothing prepared yet: zeros, not infinities
+  EXPECT_TRUE(std::isnan(itf.stats().min_gap));  // nothing prepared yet: no gap, not a contact
   itf.prepare(fl.view());
   const auto s = itf.stats();
   EXPECT_NEAR(s.min_gap, std::hypot(0.3 * dx, 0.25 * dx), 1e-15);

@@ -351,3 +351,30 @@ TEST(FluidSolver, CouplingHookGivesBuoyancy) {
   s.evaluate_coupling_only();
   EXPECT_EQ(s.coupling_force_y().size(), ice.size());
 }
+
+// water.blocks: the sites on the dx lattice inside each block become particles at rest, p = 0,
+// including a site on the block's edge; blocks that share sites or hold none are refused.
+TEST(FluidConfig, WaterBlocksPlaceTheirLatticeSites) {
+  auto with_blocks = [](const std::string& blocks) {
+    std::string yaml = kSmallTank;
+    yaml.replace(yaml.find("depth: 0.2}"), 11, "depth: 0.2, blocks: " + blocks + "}");
+    return yaml;
+  };
+  auto root = parse(with_blocks("[{x0: 0.345, x1: 0.35, y0: 0.2, y1: 0.24}, {x0: 0.1, x1: 0.14, y0: 0.22, y1: 0.24}]"));
+  const FluidConfig c = parse_fluid_section(root.child("fluid"), root);
+  // Block 0: x site 17 (0.35, on its edge), y sites 10 and 11 (0.21, 0.23); block 1: 2 x 1.
+  const SiteRange r = lattice_sites(c.water_blocks[0], c.dx);
+  EXPECT_EQ(r.i0, 17);
+  EXPECT_EQ(r.i1, 17);
+  EXPECT_EQ(r.j0, 10);
+  EXPECT_EQ(r.j1, 11);
+  FluidSolver with(c);
+  FluidSolver without(small_tank());
+  EXPECT_EQ(with.particle_count(), without.particle_count() + 4);
+  expect_case_error(with_blocks("[{x0: 0.1, x1: 0.14, y0: 0.22, y1: 0.26}, {x0: 0.12, x1: 0.2, y0: 0.24, y1: 0.28}]"),
+                    "fluid.water.blocks[1]: shares lattice sites with water.blocks[0]");
+  expect_case_error(with_blocks("[{x0: 0.101, x1: 0.109, y0: 0.22, y1: 0.24}]"),
+                    "fluid.water.blocks[0]: holds no lattice site");
+  expect_case_error(with_blocks("[{x0: 0.1, x1: 0.2, y0: 0.1, y1: 0.24}]"),
+                    "fluid.water.blocks[0]: overlaps the water block");
+}

@@ -346,6 +346,8 @@ TEST(IceUnit, TotalsReportTheLargestPrincipalStressAndWhere) {
   const IceTotals t = s.totals();
   EXPECT_NEAR(t.max_principal_stress, 1.0e4, 1e-9);
   EXPECT_EQ(t.max_principal_stress_x, s.x()[17]);
+  // small_block starts at x = 0 with its first particle centres at dx/2
+  EXPECT_NEAR(t.max_principal_stress_along, s.x()[17], 1e-15);
   s.set_stress(17, {0.0, 0.0, 0.0, 0.0});
   EXPECT_NEAR(s.totals().max_principal_stress, 7.0e3, 1e-9);
   EXPECT_EQ(s.totals().max_principal_stress_x, s.x()[3]);

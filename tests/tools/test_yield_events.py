@@ -9,7 +9,8 @@ import tempfile
 import unittest
 
 TOOL = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "yield_events.py")
-COLUMNS = ["t_s", "macro_step", "max_plastic_strain", "force_x_N", "force_y_N", "ice_max_principal_stress_Pa", "ice_max_principal_stress_x_m",
+COLUMNS = ["t_s", "macro_step", "max_plastic_strain", "force_x_N", "force_y_N", "ice_max_principal_stress_Pa",
+           "ice_max_principal_stress_x_m", "ice_max_principal_stress_along_m",
            "fluid_ice_gap_min_over_dx", "fluid_near_ice_fluid_pressure_max_Pa", "fluid_dummy_pressure_max_Pa"]
 
 
@@ -26,18 +27,21 @@ class YieldEvents(unittest.TestCase):
             f.write("units: {D: 9.81}\nfluid:\n  wavemaker: {start_time: 1 sqrt(D/g)}\n"
                     "ice:\n  floe: {left_edge: 2 D}\n")
         rows = []
-        for k in range(101):  # t = 0 to 10, steps of 0.1
-            t = 0.1 * k
-            eps = 0.0 if t < 6.0 else 0.02 if t < 6.25 else 0.15 if t < 8.0 else 0.4
+        for k in range(1001):  # t = 0 to 10, steps of 0.01
+            t = 0.01 * k
+            eps = 0.0 if k < 600 else 0.02 if k < 625 else 0.15 if k < 800 else 0.4
             gap = 1.0 - 0.05 * (k % 3)  # 0.9 to 1.0 dx, the baseline
-            p_fluid, p_dummy = 300.0 + k, 250.0
-            if abs(t - 5.9) < 1e-9:  # the slam just before the first yield
+            p_fluid, p_dummy = 300.0 + t, 250.0
+            if k == 590:  # the slam just before the first yield
                 gap, p_fluid, p_dummy = 0.25, 8000.0, 6000.0
-            sigma = 20e3 if abs(t - 4.0) < 1e-9 else 10e3
-            x = 2 * 9.81 + (1.7 * 9.81 if abs(t - 4.0) < 1e-9 else 0.5 * 9.81)
+            if k == 300:  # a step with no fluid near the ice: NaN, not a contact
+                gap = p_fluid = p_dummy = float("nan")
+            sigma = 20e3 if k == 400 else 10e3
+            x = 2 * 9.81 + (1.7 * 9.81 if k == 400 else 0.5 * 9.81)
+            along = x - 2 * 9.81 - 0.1 * 9.81  # the floe drifted 0.1 D: along differs from x - edge
             # A steady force, with a fast alternating part only just before the first yield.
-            fx = 1.0 + (40.0 * (-1) ** k if 5.65 < t < 6.05 else 0.0)
-            rows.append([t, k, eps, fx, 260.0, sigma, x, gap, p_fluid, p_dummy])
+            fx = 1.0 + (40.0 * (-1) ** k if 565 < k < 605 else 0.0)
+            rows.append([t, k, eps, fx, 260.0, sigma, x, along, gap, p_fluid, p_dummy])
         with open(os.path.join(run, "timeseries.csv"), "w") as f:
             f.write(",".join(COLUMNS) + "\n")
             for r in rows:
@@ -56,7 +60,7 @@ class YieldEvents(unittest.TestCase):
         self.assertIn("0.250 (5.900)", lines["first plastic"])
         self.assertIn("8000 (5.900)", lines["first plastic"])
         self.assertIn("6000 (5.900)", lines["first plastic"])
-        self.assertIn("6.300", lines["strain past"])
+        self.assertIn("6.250", lines["strain past"])
         fast = float(lines["first plastic"].split("|")[1].split()[-1])
         self.assertGreater(fast, 20.0)  # the +-40 N/m alternation, seen through a 3-row mean
         # 0.15 -> 0.4 at t = 8.0 is a rise by more than 0.1.
@@ -67,12 +71,30 @@ class YieldEvents(unittest.TestCase):
         base = next(l for l in out.splitlines() if l.startswith("baseline"))
         # From the wavemaker's start (t = 1) to 0.2 before the first yield: the slam is not in it.
         self.assertIn("t = 1.00 to 5.80", base)
-        self.assertIn("closest approach 0.900 dx", base)
-        self.assertIn("largest 357 Pa", base)  # 300 + k at t = 5.7 (k = 57)
+        self.assertIn("closest approach 0.900 dx", base)  # the NaN step (no fluid near) is no contact
+        self.assertIn("largest 306 Pa at t = 5.790", base)  # 300 + t, the last row before the window
         self.assertIn("fast force rms", base)
         self.assertLess(float(base.split("fast force rms ")[1].split()[0]), 15.0)  # only its edge
         peak = next(l for l in out.splitlines() if l.startswith("largest principal"))
-        self.assertIn("20.0 kPa at 1.70 D from the edge, t = 4.000", peak)
+        self.assertIn("20.0 kPa at 1.60 D from the edge, t = 4.000", peak)  # along the floe, not x
+
+    def test_a_slow_creep_is_no_jump(self):
+        # After the first yield the strain creeps by 0.006 per 0.2 sqrt(D/g): never 0.05 in a window.
+        path = os.path.join(self.run_dir, "timeseries.csv")
+        with open(path) as f:
+            lines = f.read().splitlines()
+        out = [lines[0]]
+        for line in lines[1:]:
+            v = line.split(",")
+            t = float(v[0])
+            v[2] = repr(0.0 if t < 6.0 else 0.1 + 0.03 * (t - 6.0))
+            out.append(",".join(v))
+        with open(path, "w") as f:
+            f.write("\n".join(out) + "\n")
+        r = run_tool(self.run_dir, "--window", "0.2", "--jump", "0.05")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("strain rose", r.stdout)
+        self.assertIn("strain past 0.1", r.stdout)
 
     def test_a_series_without_the_interface_columns_is_refused_by_name(self):
         with open(os.path.join(self.run_dir, "timeseries.csv"), "w") as f:
@@ -87,7 +109,7 @@ class YieldEvents(unittest.TestCase):
         r = run_tool(self.run_dir, "--from", "1")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("floe edge at 2 D", r.stdout)
-        self.assertIn("20.0 kPa at 1.70 D from the edge", r.stdout)
+        self.assertIn("20.0 kPa at 1.60 D from the edge", r.stdout)
 
     def test_a_folder_without_a_case_is_refused_by_name(self):
         os.remove(os.path.join(self.run_dir, "case.yaml"))

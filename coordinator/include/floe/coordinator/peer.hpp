@@ -38,9 +38,15 @@ class Peer {
 
   // Seconds spent waiting for, sending and receiving frames.
   double round_trip_seconds() const { return round_trip_seconds_; }
+  // The solver's own time for every step reply received, as it reported it (the *_wall_s
+  // diagnostics, which receive() removes so that the coupling state stays deterministic).
+  double handler_seconds() const { return handler_seconds_; }
 
  protected:
+  // Called by receive() on every reply.
+  void take_handler_time(Envelope& reply);
   double round_trip_seconds_ = 0.0;
+  double handler_seconds_ = 0.0;
 };
 
 class BusPeer final : public Peer {

@@ -94,7 +94,7 @@ class Interface {
   std::span<const double> lagged_gain() const { return gain_; }
   std::span<const double> dummy_vy() const { return vy_dum_; }
   const sph::CellGrid& ice_grid() const { return ice_grid_; }
-  // Reduced from the last prepare() in ice order (deterministic); zeros with no fluid near.
+  // Reduced from the last prepare() in ice order (deterministic); NaN with no fluid near.
   InterfaceStats stats() const;
 
  private:

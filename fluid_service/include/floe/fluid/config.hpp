@@ -83,6 +83,14 @@ struct FluidConfig {
   double sound_speed() const { return 10.0 * u_max; }  // q_f = 10 u_max (Eq. 15)
 };
 
+// The lattice sites ((i + 1/2) dx, (j + 1/2) dx) inside a region, i in [i0, i1], j in [j0, j1]
+// (water.blocks: the check and the set-up use the same sites).
+struct SiteRange {
+  long i0 = 0, i1 = -1, j0 = 0, j1 = -1;
+  bool empty() const { return i1 < i0 || j1 < j0; }
+};
+SiteRange lattice_sites(const FluidConfig::Region& r, double dx);
+
 // Reads `fluid:` (every key under it) and the optional root key `gravity` (m/s^2).
 // root is the case-file root (so `gravity` may be shared with the ice section).
 // Throws config::CaseError with the dotted key for missing, mistyped or unphysical input.

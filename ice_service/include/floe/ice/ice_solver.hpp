@@ -54,10 +54,12 @@ struct IceTotals {
   double strain_energy = 0.0;   // elastic, from the stress: s:s/(4G) + I_1^2/(2K) per volume
   double momentum_x = 0.0, momentum_y = 0.0;
   double angular_momentum = 0.0;  // about the origin
-  // The largest in-plane principal stress over the particles (tension positive) and the x of
-  // the particle that carries it: where the floe is closest to a tensile break.
+  // The largest in-plane principal stress over the particles (tension positive) and where the
+  // particle that carries it is: x in the tank, and its distance from the floe's up-wave edge as
+  // the floe lay at the start (drift and pitch do not count). Where it is closest to a break.
   double max_principal_stress = 0.0;
   double max_principal_stress_x = 0.0;
+  double max_principal_stress_along = 0.0;
 };
 
 class IceSolver {
