@@ -43,6 +43,16 @@ int check_case(const std::string& file, const std::vector<std::string>& override
       out << "  frozen force  n dt_I <= " << ffb << " s (" << c.run.frozen_force_crossings << " x th / q_I)\n";
     out << "  n             " << choice.n << (ice && fluid ? " ice sub-steps per fluid step" : "") << "\n";
     out << "  dt_f          " << choice.dt_fluid << " s\n";
+    if (ice && fluid) {
+      const fluid::FluidConfig fc = fluid_service::config_from_case(config::Section::parse_text(c.text, c.file));
+      const double alpha = fc.ice_alpha >= 0.0 ? fc.ice_alpha : fc.alpha;
+      out << "  interface     Monaghan alpha " << alpha << " at the fluid-ice pairs (Eq. 18b)\n";
+      // docs/coupling.md, "Water stranded on the floe": n = 6 still grew, n = 4 and 0.1 did not.
+      if (alpha < 0.1 && choice.n > 4)
+        out << "  warning       n > 4 with a fluid-ice alpha below 0.1: water stranded on the floe (an overwash on a\n"
+               "                corner) can be pumped by the frozen force until it yields the floe; set\n"
+               "                fluid.ice_interface.alpha: 0.1 (docs/coupling.md, \"Water stranded on the floe\")\n";
+    }
     out << "  t_end         " << c.run.t_end_s << " s";
     if (c.run.depth_m > 0) out << " (" << c.run.t_end_s * std::sqrt(9.81 / c.run.depth_m) << " sqrt(D/g))";
     out << "\n  macro steps   about " << std::ceil(steps) << " (the fluid bound changes with the flow)\n";

@@ -184,3 +184,17 @@ TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
   EXPECT_NEAR(a + b, 1.0, 0.02);
   fs::remove_all(out);
 }
+
+// floecoupler check names the fluid-ice viscosity and warns when stranded water could be pumped.
+TEST(StrandedWater, CheckWarnsBelowTheInterfaceViscosityThatHoldsIt) {
+  const fs::path log = fs::temp_directory_path() / ("floe_val_check_" + std::to_string(getpid()) + ".log");
+  ASSERT_EQ(run("check " + kCases + "stranded_water.yaml", log), 0) << slurp(log);
+  std::string out = slurp(log);
+  EXPECT_NE(out.find("Monaghan alpha 0.1 at the fluid-ice pairs"), std::string::npos) << out;
+  EXPECT_EQ(out.find("warning"), std::string::npos) << out;
+  ASSERT_EQ(run("check " + kCases + "stranded_water.yaml --set fluid.ice_interface.alpha=0.02", log), 0) << slurp(log);
+  out = slurp(log);
+  EXPECT_NE(out.find("warning       n > 4 with a fluid-ice alpha below 0.1"), std::string::npos) << out;
+  EXPECT_NE(out.find("fluid.ice_interface.alpha: 0.1"), std::string::npos) << out;
+  fs::remove(log);
+}
