@@ -38,26 +38,38 @@ void BreakupTracker::start(const floe::v1::IceStepReply& ice, double dx_m) {
 std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& ice, double t_s) {
   std::vector<FractureEvent> added;
   const auto& b = ice.ice();
-  std::map<std::int64_t, PieceExtent> by_piece;
-  std::map<std::int64_t, std::pair<double, double>> initial_extent;  // piece -> its x range at t = 0
-  std::map<std::int64_t, bool> all_known;                            // every particle has an x at t = 0
+  // Per piece: where it is now, and its x range at t = 0 when every particle's is known.
+  struct Span {
+    PieceExtent now;
+    double a0 = INFINITY, b0 = -INFINITY;  // along the initial floe
+    bool initial_known = true;
+  };
+  std::map<std::int64_t, Span> by_piece;
   const bool have_pieces = ice.piece_of_size() == b.x_size();
   for (int k = 0; k < b.x_size(); ++k) {
     const std::int64_t piece = have_pieces ? ice.piece_of(k) : 0;
-    auto [it, fresh] = by_piece.try_emplace(piece, PieceExtent{piece, b.x(k), b.x(k), 0});
-    it->second.x_min = std::min(it->second.x_min, b.x(k));
-    it->second.x_max = std::max(it->second.x_max, b.x(k));
-    it->second.particles += 1;
+    auto [it, fresh] = by_piece.try_emplace(piece, Span{PieceExtent{piece, b.x(k), b.x(k), 0}});
+    Span& sp = it->second;
+    sp.now.x_min = std::min(sp.now.x_min, b.x(k));
+    sp.now.x_max = std::max(sp.now.x_max, b.x(k));
+    sp.now.particles += 1;
     const auto x0 = x0_.find(b.id(k));
-    all_known.try_emplace(piece, true).first->second &= x0 != x0_.end();
+    sp.initial_known = sp.initial_known && x0 != x0_.end();
     if (x0 != x0_.end()) {
-      auto [r, first] = initial_extent.try_emplace(piece, x0->second, x0->second);
-      r->second.first = std::min(r->second.first, x0->second);
-      r->second.second = std::max(r->second.second, x0->second);
+      sp.a0 = std::min(sp.a0, x0->second);
+      sp.b0 = std::max(sp.b0, x0->second);
     }
   }
   pieces_.clear();
-  for (auto& [id, ext] : by_piece) pieces_.push_back(ext);
+  std::vector<Span> spans;
+  for (auto& [id, sp] : by_piece) {
+    pieces_.push_back(sp.now);
+    if (!sp.initial_known) {
+      sp.a0 = sp.now.x_min;
+      sp.b0 = sp.now.x_max;
+    }
+    spans.push_back(sp);
+  }
   std::sort(pieces_.begin(), pieces_.end(),
             [](const PieceExtent& a, const PieceExtent& c) { return a.x_min < c.x_min; });
   // Cracks are found in the floe as it lay at t = 0 (the current positions when that is not
@@ -65,18 +77,8 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
   // particle crushed off a corner, a chip off a face) is no crack across the floe. Between
   // consecutive remaining pieces lies a crack; it is new when no earlier one lies within the
   // merge distance.
-  struct Span {
-    double a0, b0;  // along the initial floe
-    const PieceExtent* now;
-  };
-  std::vector<Span> spans;
-  for (const auto& p : pieces_) {
-    const bool known = all_known[p.piece];
-    const auto& r = initial_extent[p.piece];
-    spans.push_back({known ? r.first : p.x_min, known ? r.second : p.x_max, &p});
-  }
   std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& c) {
-    return a.a0 != c.a0 ? a.a0 < c.a0 : a.b0 != c.b0 ? a.b0 > c.b0 : a.now->piece < c.now->piece;
+    return a.a0 != c.a0 ? a.a0 < c.a0 : a.b0 != c.b0 ? a.b0 > c.b0 : a.now.piece < c.now.piece;
   });
   std::vector<Span> across;
   for (const auto& sp : spans)
@@ -84,7 +86,7 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
   for (std::size_t k = 1; k < across.size(); ++k) {
     const Span &left = across[k - 1], &right = across[k];
     const double along = 0.5 * (left.b0 + right.a0) - edge_x_;
-    const double x = 0.5 * (left.now->x_max + right.now->x_min);
+    const double x = 0.5 * (left.now.x_max + right.now.x_min);
     const bool known = std::any_of(events_.begin(), events_.end(),
                                    [&](const FractureEvent& e) { return std::abs(e.along_m - along) < merge_; });
     if (!known) {

@@ -44,8 +44,8 @@ int check_case(const std::string& file, const std::vector<std::string>& override
     out << "  n             " << choice.n << (ice && fluid ? " ice sub-steps per fluid step" : "") << "\n";
     out << "  dt_f          " << choice.dt_fluid << " s\n";
     if (ice && fluid) {
-      const fluid::FluidConfig fc = fluid_service::config_from_case(config::Section::parse_text(c.text, c.file));
-      const double alpha = fc.ice_alpha >= 0.0 ? fc.ice_alpha : fc.alpha;
+      const double alpha =
+          fluid_service::config_from_case(config::Section::parse_text(c.text, c.file)).interface_alpha();
       out << "  interface     Monaghan alpha " << alpha << " at the fluid-ice pairs (Eq. 18b)\n";
       // docs/coupling.md, "Water stranded on the floe": n = 6 still grew, n = 4 and 0.1 did not.
       if (alpha < 0.1 && choice.n > 4)

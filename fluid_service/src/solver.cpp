@@ -171,7 +171,7 @@ void FluidSolver::set_ice(const coupling::IceState& ice) {
     ip.dx = cfg_.dx;
     ip.rho_fluid = cfg_.rho0;
     ip.sound_speed = eos_.sound_speed();
-    ip.alpha = cfg_.ice_alpha >= 0.0 ? cfg_.ice_alpha : cfg_.alpha;
+    ip.alpha = cfg_.interface_alpha();
     ip.gx = 0.0;
     ip.gy = -cfg_.gravity;
     ip.max_distance_ratio = cfg_.ice_max_distance_ratio;

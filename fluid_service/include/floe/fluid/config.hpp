@@ -78,6 +78,7 @@ struct FluidConfig {
   // fluid particles on the ice (a drop, a film on a corner) are a stiff light oscillator that
   // the frozen force of Section 4.5 pumps at n = 12; 0.1 damps it (docs/coupling.md).
   double ice_alpha = -1.0;
+  double interface_alpha() const { return ice_alpha >= 0.0 ? ice_alpha : alpha; }
 
   double h() const { return h_over_dx * dx; }
   double sound_speed() const { return 10.0 * u_max; }  // q_f = 10 u_max (Eq. 15)
