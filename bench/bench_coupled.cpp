@@ -6,7 +6,9 @@
 //    other (alternating which goes first); counters are medians over 10 pairs, so a noisy shared
 //    machine moves both runs of a pair alike: wall_ratio = services / in-process wall_seconds
 //    (the target is <= 1.10), wall_ratio_of_totals (the summed walls), bus_fraction (target < 5%),
-//    loop_ratio (the macro-step loops only, without the set-up and the services' launch).
+//    loop_ratio (the macro-step loops only, without the set-up and the services' launch),
+//    fluid_step_ratio and ice_step_ratio (each solver's own step seconds, services / in-process),
+//    in_process_wall_s and services_wall_s (the medians of each mode's wall_seconds).
 //  BM_ConcurrentOverSerial: pairs of multi-process runs, the concurrent schedule against the
 //    paper's serial one (alternating order): wall_ratio and loop_ratio (the macro-step loops
 //    only) = concurrent / serial, medians over 6 pairs; below 1 is what overlapping the two
@@ -26,14 +28,16 @@ namespace {
 
 constexpr long kSteps = 200;
 
-double json_number(const std::string& text, const std::string& key) {
-  const auto at = text.find("\"" + key + "\":");
+// The number after the first "key": at or after `from` (0 if there is none).
+double json_number(const std::string& text, const std::string& key, std::size_t from = 0) {
+  const auto at = text.find("\"" + key + "\":", from);
   if (at == std::string::npos) return 0.0;
   return std::stod(text.substr(at + key.size() + 3));
 }
 
 struct Measured {
   double wall = 0.0, bus = 0.0, fluid = 0.0, loop = 0.0;
+  double fluid_step = 0.0, ice_step = 0.0;  // each solver's own handler seconds (step_seconds)
 };
 
 // One run of kSteps macro steps; false if it failed.
@@ -53,8 +57,10 @@ bool run_once(bool in_process, Measured& m, const std::string& schedule = "seria
   std::ifstream in(out / "summary.json");
   std::stringstream ss;
   ss << in.rdbuf();
-  m = {json_number(ss.str(), "wall_seconds"), json_number(ss.str(), "bus_seconds"), json_number(ss.str(), "fluid"),
-       json_number(ss.str(), "loop_seconds")};
+  const std::string text = ss.str();
+  const std::size_t steps = text.find("\"step_seconds\":");
+  m = {json_number(text, "wall_seconds"), json_number(text, "bus_seconds"), json_number(text, "fluid"),
+       json_number(text, "loop_seconds"), json_number(text, "fluid", steps), json_number(text, "ice", steps)};
   std::filesystem::remove_all(out);
   return true;
 }
@@ -120,12 +126,16 @@ void spread(benchmark::State& state, const std::string& name, const std::vector<
 void BM_CoupledServicesOverInProcess(benchmark::State& state) {
   std::vector<std::pair<Measured, Measured>> pairs;
   if (!run_pairs(state, Mode{true}, Mode{false}, pairs)) return;
-  std::vector<double> ratio, loop_ratio, bus_fraction;
+  std::vector<double> ratio, loop_ratio, bus_fraction, fluid_step_ratio, ice_step_ratio, in_process_wall, services_wall;
   double in_process_total = 0.0, services_total = 0.0;
   for (const auto& [a, b] : pairs) {
     ratio.push_back(b.wall / a.wall);
     loop_ratio.push_back(b.loop / a.loop);
     bus_fraction.push_back(b.bus / b.wall);
+    fluid_step_ratio.push_back(b.fluid_step / a.fluid_step);
+    ice_step_ratio.push_back(b.ice_step / a.ice_step);
+    in_process_wall.push_back(a.wall);
+    services_wall.push_back(b.wall);
     in_process_total += a.wall;
     services_total += b.wall;
   }
@@ -133,6 +143,10 @@ void BM_CoupledServicesOverInProcess(benchmark::State& state) {
   state.counters["loop_ratio"] = median(loop_ratio);
   state.counters["wall_ratio_of_totals"] = services_total / in_process_total;
   state.counters["bus_fraction"] = median(bus_fraction);
+  spread(state, "fluid_step_ratio", fluid_step_ratio);
+  spread(state, "ice_step_ratio", ice_step_ratio);
+  state.counters["in_process_wall_s"] = median(in_process_wall);
+  state.counters["services_wall_s"] = median(services_wall);
 }
 
 void BM_ConcurrentOverSerial(benchmark::State& state) {
