@@ -83,4 +83,5 @@ for name in "${all[@]}"; do
   echo $(( $(date +%s) - start )) >> "$runs/$name.legs"  # wall seconds of this leg, for the report
   (( rc == 0 )) || echo "run_paper_validation: $name failed after $(( $(date +%s) - start )) s; see $runs/$name.log" >&2
 done
-/usr/bin/python3 "$here/tools/validation_report.py" "$runs" --out "$here/docs/validation.md"
+/usr/bin/python3 "$here/tools/validation_report.py" "$runs" --archive "$here/docs/validation-runs" \
+  --out "$here/docs/validation.md"

@@ -1,19 +1,26 @@
 #!/usr/bin/python3
 """Writes docs/validation.md from the output folders of the paper's runs (never typed by hand).
 
-  /usr/bin/python3 tools/validation_report.py RUNS_DIR [--out docs/validation.md]
+  /usr/bin/python3 tools/validation_report.py [RUNS_DIR ...] [--archive docs/validation-runs]
+                                              [--out docs/validation.md]
 
-RUNS_DIR holds one output folder per run, named after the case file (case_a, case_b,
+Each RUNS_DIR holds one output folder per run, named after the case file (case_a, case_b,
 case_a_no_treatment, case_b_no_separation, solitary_h015, ..., focused_a010), as written by
   floecoupler run cases/paper/case_a.yaml --out RUNS_DIR/case_a
   floecoupler run cases/paper/case_a.yaml --out RUNS_DIR/case_a_no_treatment --set run.schedule=per_substep_force
   floecoupler run cases/paper/case_b.yaml --out RUNS_DIR/case_b_no_separation --set ice.separation=false
-Missing runs are listed as missing, not guessed; a run still going (or stopped without a
-summary) is listed with how far its timeseries.csv got. The wall time is the sum of the run's
-legs when tools/run_paper_validation.sh left RUNS_DIR/NAME.legs (one line of seconds per leg: a
-resumed run has several), else the summary's wall_seconds.
+Every number the report shows of a run is first taken from its folder into a digest (one JSON
+object per run). With --archive, the digests are also kept in that folder, one NAME.json per run,
+and the report is written from the most advanced digest of each run: a finished run beats one in
+progress, then the later simulated time. Run folders do not outlive a session on this machine,
+so the archive, committed with the report, is what lets runs made in different sessions stand
+in one report. Missing runs are listed as missing, not guessed; a run still going (or stopped
+without a summary) is listed with how far its timeseries.csv got. The wall time is the sum of
+the run's legs when tools/run_paper_validation.sh left RUNS_DIR/NAME.legs (one line of seconds
+per leg: a resumed run has several), else the summary's wall_seconds.
 """
 import argparse
+import datetime
 import json
 import os
 import platform
@@ -21,6 +28,11 @@ import sys
 
 EXPERIMENT = {"case_a": 1.625, "case_b": 0.875}          # Wang et al. (2000), Table 2 (by D)
 PAPER = {"case_a": 1.5675, "case_b": 0.9125, "case_a_no_treatment": 1.462}  # Table 2, Section 5.1.5
+REGULAR = ("case_a", "case_b", "case_a_no_treatment", "case_b_no_separation")
+SOLITARY = (("solitary_h015", 0.15), ("solitary_h0225", 0.225), ("solitary_h030", 0.3))
+FOCUSED = (("focused_a005", 0.05), ("focused_a0075", 0.075), ("focused_a010", 0.1))
+SUMMARY_KEYS = ("status", "depth_m", "fracture_length_over_D", "pieces", "piece_lengths_m",
+                "fracture_events", "t_end_nd", "wall_seconds")
 
 
 def load(runs, name):
@@ -33,7 +45,7 @@ def load(runs, name):
 
 
 def progress(runs, name):
-    """'in progress: t = ...' from the last row of the run's timeseries.csv, or None."""
+    """How far the run's timeseries.csv got: {"t", "unit", "macro_step", "max_plastic_strain"}, or None."""
     try:
         with open(os.path.join(runs, name, "timeseries.csv")) as f:
             header = f.readline().strip().split(",")
@@ -47,9 +59,17 @@ def progress(runs, name):
         return None
     row = dict(zip(header, last.strip().split(",")))
     t = row.get("t_nd") or row.get("t_s")
-    unit = " sqrt(D/g)" if "t_nd" in row else " s"
-    return (f"in progress: t = {float(t):.3g}{unit}, macro step {row.get('macro_step')}, "
-            f"max plastic strain {float(row.get('max_plastic_strain', 'nan')):.3g}")
+    return {"t": float(t), "unit": " sqrt(D/g)" if "t_nd" in row else " s",
+            "macro_step": row.get("macro_step"),
+            "max_plastic_strain": float(row.get("max_plastic_strain", "nan"))}
+
+
+def progress_text(digest):
+    p = digest.get("progress") if digest else None
+    if not p:
+        return None
+    return (f"in progress ({digest['digested']}): t = {p['t']:.3g}{p['unit']}, macro step {p['macro_step']}, "
+            f"max plastic strain {p['max_plastic_strain']:.3g}")
 
 
 def wall_seconds(runs, name, summary):
@@ -147,24 +167,81 @@ def geometry(runs, name):
         return None, None
 
 
-def yield_text(runs, name, depth, experiment):
+def yield_text(digest, experiment):
     """'first yield | peak tension before it' cells."""
-    r = first_yield(runs, name, depth)
-
     def err(x):
         return f" ({abs(x - experiment) / experiment:.0%})" if experiment else ""
     cells = []
-    if r["yield"]:
-        t, x = r["yield"]
+    if digest and digest.get("first_yield"):
+        t, x = digest["first_yield"]
         cells.append(f"{x:.3g}{err(x)} at {fmt(t, 3)}")
     else:
         cells.append("-")
-    if r["peak"]:
-        t, x, sxx = r["peak"]
+    if digest and digest.get("peak_tension"):
+        t, x, sxx = digest["peak_tension"]
         cells.append(f"{x:.3g}{err(x)}, {sxx / 1e3:.3g} kPa at {fmt(t, 3)}")
     else:
         cells.append("-")
     return " | ".join(cells)
+
+
+def digest(runs, name):
+    """Everything the report shows of the run folder RUNS/NAME, or None when it has neither a
+    summary nor a time series."""
+    summary = load(runs, name)
+    prog = progress(runs, name)
+    if summary is None and prog is None:
+        return None
+    depth = (summary or {}).get("depth_m") or case_depth(runs, name)
+    dx, tank = geometry(runs, name)
+    wall, legs = wall_seconds(runs, name, summary)
+    fy = first_yield(runs, name, depth)
+    return {"name": name, "folder": os.path.abspath(os.path.join(runs, name)),
+            "host": platform.node(), "machine": platform.machine(), "cores": os.cpu_count(),
+            "digested": datetime.date.today().isoformat(),
+            "summary": {k: summary.get(k) for k in SUMMARY_KEYS} if summary else None,
+            "progress": None if summary else prog, "depth_m": depth, "dx_over_D": dx, "tank_over_D": tank,
+            "wall_seconds": wall, "legs": legs, "first_yield": fy["yield"], "peak_tension": fy["peak"]}
+
+
+def advancement(d):
+    """Orders two digests of one run: a finished run beats one in progress, then the later time."""
+    if d is None:
+        return (-1, 0.0)
+    if d.get("summary"):
+        return (1, d["summary"].get("t_end_nd") or 0.0)
+    return (0, (d.get("progress") or {}).get("t") or 0.0)
+
+
+def load_archived(archive, name):
+    try:
+        with open(os.path.join(archive, name + ".json")) as f:
+            return json.load(f)
+    except OSError:
+        return None
+    except ValueError as e:
+        sys.exit(f"validation_report: {os.path.join(archive, name + '.json')}: not a digest ({e})")
+
+
+def best_digests(runs_dirs, archive):
+    """name -> the most advanced digest among the run folders and the archive (a fresh one wins a
+    tie); with an archive, the fresh winners are written into it."""
+    names = REGULAR + tuple(n for n, _ in SOLITARY + FOCUSED)
+    best = {}
+    for name in names:
+        chosen = load_archived(archive, name) if archive else None
+        fresh = False
+        for runs in runs_dirs:
+            d = digest(runs, name)
+            if d is not None and advancement(d) >= advancement(chosen):
+                chosen, fresh = d, True
+        if archive and fresh:
+            os.makedirs(archive, exist_ok=True)
+            with open(os.path.join(archive, name + ".json"), "w") as f:
+                json.dump(chosen, f, indent=1, sort_keys=True)
+                f.write("\n")
+        best[name] = chosen
+    return best
 
 
 def status_text(summary):
@@ -179,14 +256,36 @@ def fmt(v, digits=4):
     return "-" if v is None else f"{v:.{digits}g}"
 
 
+def regular_row(name, d):
+    base = name.split("_no_")[0]
+    exp, pap = EXPERIMENT.get(base), PAPER.get(name)
+    s = (d or {}).get("summary")
+    if s is None:
+        return (f"| {name} | | | missing | {fmt(exp)} | | {fmt(pap)} | | | {yield_text(d, exp)} | | | "
+                f"{progress_text(d) or 'not run'} |")
+    fl = s.get("fracture_length_over_D")
+    e1 = f"{abs(fl - exp) / exp:.1%}" if fl is not None and exp else "-"
+    e2 = f"{abs(fl - pap) / pap:.1%}" if fl is not None and pap else "-"
+    dx_text = f"D/{1 / d['dx_over_D']:.0f}" if d.get("dx_over_D") else "?"
+    tank_text = f"{d['tank_over_D']:g} D" if d.get("tank_over_D") else "?"
+    return (f"| {name} | {dx_text} | {tank_text} | {fmt(fl)} | {fmt(exp)} | {e1} | {fmt(pap)} | {e2} | "
+            f"{fmt(first_fracture_time(s))} | {yield_text(d, exp)} | "
+            f"{s.get('pieces')} | {fmt(d.get('wall_seconds'), 6)} ({d.get('legs')}) | {status_text(s)} |")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("runs")
+    p.add_argument("runs", nargs="*", help="folders of run output folders")
+    p.add_argument("--archive", help="folder of the runs' digests, read and updated")
     p.add_argument("--out", default="docs/validation.md")
     a = p.parse_args()
+    if not a.runs and not a.archive:
+        p.error("give a RUNS_DIR, an --archive, or both")
+    best = best_digests(a.runs, a.archive)
+    sources = " ".join(a.runs + ([f"--archive {a.archive}"] if a.archive else []))
     lines = ["# Validation report", "",
-             f"Generated by `tools/validation_report.py {a.runs}` from the runs' summary.json files "
-             f"on {platform.node()} ({platform.machine()}, {os.cpu_count()} cores). Do not edit by hand.", "",
+             f"Generated by `tools/validation_report.py {sources}` from the runs' summary.json files "
+             "and snapshots (the machine of each run is under Runs). Do not edit by hand.", "",
              "Goal: both fracture lengths within 5% of the experiment at the paper's resolution (D/80). The "
              "tank column tells the paper's 60 D tank from the reduced profile of tools/run_paper_validation.sh. "
              "What the runs show, and what to run next: docs/validation-notes.md.", "",
@@ -196,42 +295,28 @@ def main():
              "| peak tension before the yield: x / D (error vs exp.), sxx at t / sqrt(D/g) "
              "| pieces | wall s (legs) | status |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for name in ("case_a", "case_b", "case_a_no_treatment", "case_b_no_separation"):
-        s = load(a.runs, name)
-        base = name.split("_no_")[0]
-        if s is None:
-            y = yield_text(a.runs, name, case_depth(a.runs, name), EXPERIMENT.get(base))
-            lines.append(f"| {name} | | | missing | {fmt(EXPERIMENT.get(base))} | | {fmt(PAPER.get(name))} | | | {y} | | | "
-                         f"{progress(a.runs, name) or 'not run'} |")
-            continue
-        fl = s.get("fracture_length_over_D")
-        exp = EXPERIMENT.get(base)
-        pap = PAPER.get(name)
-        e1 = f"{abs(fl - exp) / exp:.1%}" if fl is not None and exp else "-"
-        e2 = f"{abs(fl - pap) / pap:.1%}" if fl is not None and pap else "-"
-        dx, tank = geometry(a.runs, name)
-        dx_text = f"D/{1 / dx:.0f}" if dx else "?"
-        tank_text = f"{tank:g} D" if tank else "?"
-        wall, legs = wall_seconds(a.runs, name, s)
-        lines.append(f"| {name} | {dx_text} | {tank_text} | {fmt(fl)} | {fmt(exp)} | {e1} | {fmt(pap)} | {e2} | "
-                     f"{fmt(first_fracture_time(s))} | {yield_text(a.runs, name, s.get('depth_m'), exp)} | "
-                     f"{s.get('pieces')} | {fmt(wall, 6)} ({legs}) | {status_text(s)} |")
+    lines += [regular_row(name, best[name]) for name in REGULAR]
     lines += ["", "## Solitary waves: first piece length (Section 5.2, Fig. 19)", "",
               "| H / D | pieces | first piece length / D | status |", "|---|---|---|---|"]
-    for tag, h in (("h015", 0.15), ("h0225", 0.225), ("h030", 0.3)):
-        s = load(a.runs, "solitary_" + tag)
+    for name, h in SOLITARY:
+        s = (best[name] or {}).get("summary")
         if s is None:
-            lines.append(f"| {h} | | missing | {progress(a.runs, 'solitary_' + tag) or 'not run'} |")
+            lines.append(f"| {h} | | missing | {progress_text(best[name]) or 'not run'} |")
             continue
         lengths = s.get("piece_lengths_m") or []
-        d = s.get("depth_m") or 0.4
-        lines.append(f"| {h} | {s.get('pieces')} | {fmt(lengths[0] / d if lengths else None)} | {s.get('status')} |")
+        depth = s.get("depth_m") or 0.4
+        lines.append(f"| {h} | {s.get('pieces')} | {fmt(lengths[0] / depth if lengths else None)} | {s.get('status')} |")
     lines += ["", "## Focused wave groups: piece count (Section 5.3, Fig. 22)", "",
               "| A_f / D | pieces | status |", "|---|---|---|"]
-    for tag, af in (("a005", 0.05), ("a0075", 0.075), ("a010", 0.1)):
-        s = load(a.runs, "focused_" + tag)
-        status = s.get("status") if s else progress(a.runs, "focused_" + tag) or "not run"
+    for name, af in FOCUSED:
+        s = (best[name] or {}).get("summary")
+        status = s.get("status") if s else progress_text(best[name]) or "not run"
         lines.append(f"| {af} | {s.get('pieces') if s else 'missing'} | {status} |")
+    shown = [d for d in best.values() if d]
+    if shown:
+        lines += ["", "## Runs", "", "| run | folder | machine | digested |", "|---|---|---|---|"]
+        lines += [f"| {d['name']} | {d['folder']} | {d['host']} ({d['machine']}, {d['cores']} cores) | {d['digested']} |"
+                  for d in shown]
     os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
     with open(a.out, "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """tools/validation_report.py on a synthetic runs folder: the errors against the experiment and
 the paper, the first-yield position from the ice snapshots, legs summed, runs in progress and
-missing runs named as such. Run with Debian's /usr/bin/python3 (h5py, yaml)."""
+missing runs named as such, and the archive of digests that lets runs of different sessions
+stand in one report. Run with Debian's /usr/bin/python3 (h5py, yaml)."""
 import json
 import os
 import subprocess
@@ -65,7 +66,7 @@ class SyntheticRuns(unittest.TestCase):
         self.tmp.cleanup()
 
     def row(self, name):
-        rows = [line for line in self.text.splitlines() if line.startswith(f"| {name} |")]
+        rows = [line for line in self.text.split("## Runs")[0].splitlines() if line.startswith(f"| {name} |")]
         self.assertEqual(len(rows), 1, self.text)
         return [c.strip() for c in rows[0].strip("|").split("|")]
 
@@ -91,13 +92,72 @@ class ValidationReport(SyntheticRuns):
         self.assertEqual(self.row("case_a")[12], "300 (2)")
 
     def test_run_in_progress_and_runs_missing(self):
-        self.assertIn("in progress: t = 9.9 sqrt(D/g), macro step 200", self.row("case_b")[-1])
+        self.assertRegex(self.row("case_b")[-1],
+                         r"^in progress \(\d{4}-\d\d-\d\d\): t = 9.9 sqrt\(D/g\), macro step 200")
         self.assertEqual(self.row("case_a_no_treatment")[-1], "not run")
 
     def test_a_run_that_ended_unbroken_says_how_far_it_got(self):
         r = self.row("case_b_no_separation")
         self.assertEqual(r[3], "-")
         self.assertEqual(r[-1], "completed to t = 58 sqrt(D/g), no piece boundary")
+
+
+def tables(text):
+    """The report without its first paragraph and its Runs section (which name the sources)."""
+    body = text.split("## Fracture length", 1)[1]
+    return body.split("## Runs", 1)[0]
+
+
+class Archive(SyntheticRuns):
+    """--archive keeps each run's digest, and the report is written from the most advanced one."""
+
+    def report(self, *args):
+        out = os.path.join(self.runs, "again.md")
+        r = subprocess.run([sys.executable, REPORT, *args, "--out", out], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(out) as f:
+            return f.read()
+
+    def setUp(self):
+        super().setUp()
+        self.archive = os.path.join(self.runs, "archive")
+        self.archived_text = self.report(self.runs, "--archive", self.archive)
+
+    def write_progress(self, runs, name, t):
+        os.makedirs(os.path.join(runs, name), exist_ok=True)
+        with open(os.path.join(runs, name, "timeseries.csv"), "w") as f:
+            f.write(f"t_s,t_nd,macro_step,max_plastic_strain\n1.0,{t},300,0.05\n")
+
+    def test_the_archive_alone_gives_the_same_tables_once_the_folders_are_gone(self):
+        self.assertEqual(sorted(os.listdir(self.archive)),
+                         ["case_a.json", "case_b.json", "case_b_no_separation.json"])
+        self.assertEqual(tables(self.report("--archive", self.archive)), tables(self.archived_text))
+        self.assertEqual(tables(self.archived_text), tables(self.text))
+        self.assertIn(f"| case_a | {os.path.join(self.runs, 'case_a')} |", self.archived_text)
+
+    def test_a_finished_run_is_not_replaced_by_a_newer_one_in_progress(self):
+        later = os.path.join(self.runs, "later")
+        self.write_progress(later, "case_a", 12.0)
+        text = self.report(later, "--archive", self.archive)
+        self.assertIn("| case_a | D/80 | 18 D | 1.7 |", text)
+        with open(os.path.join(self.archive, "case_a.json")) as f:
+            self.assertEqual(json.load(f)["summary"]["status"], "completed")
+
+    def test_a_run_in_progress_that_got_further_replaces_the_archived_one(self):
+        later = os.path.join(self.runs, "later")
+        self.write_progress(later, "case_b", 12.0)
+        text = self.report(later, "--archive", self.archive)
+        self.assertIn("t = 12 sqrt(D/g), macro step 300", text)
+        self.write_progress(later, "case_b", 4.0)  # a rerun not as far along: the archive keeps t = 12
+        self.assertIn("t = 12 sqrt(D/g), macro step 300", self.report(later, "--archive", self.archive))
+
+    def test_a_damaged_digest_is_named(self):
+        with open(os.path.join(self.archive, "case_a.json"), "w") as f:
+            f.write("{not json")
+        r = subprocess.run([sys.executable, REPORT, "--archive", self.archive, "--out", os.devnull],
+                           capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("case_a.json: not a digest", r.stderr)
 
 
 class IceStressProfile(SyntheticRuns):
