@@ -11,7 +11,8 @@
 #          per macro step for case B (~4 h to t = 60, 2.2 h to the first full-height wave at
 #          the floe), ~1.8 h per solitary case; case A and the focused groups take 3.3-4 h. A
 #          session here is 3 h and its run folders do not survive it, so the report's archive
-#          (docs/validation-runs) is what carries a run's numbers to the next session. (Session 4's case A ran in an 18 D tank, its sponge 1.25 D behind the floe; the
+#          (docs/validation-runs) is what carries a run's numbers to the next session.
+#          (Session 4's case A ran in an 18 D tank, its sponge 1.25 D behind the floe; the
 #          sponge is now 4.25 D behind it, so that its reflection cannot shape the floe's bending.
 #          Case A had not broken a bond by t = 48, so regular waves now run to t = 60.)
 #          The case files cap n (run.max_substeps): at the Eq. 14-15 default the floe yields in

@@ -200,7 +200,7 @@ def digest(runs, name):
             "host": platform.node(), "machine": platform.machine(), "cores": os.cpu_count(),
             "digested": datetime.date.today().isoformat(),
             "summary": {k: summary.get(k) for k in SUMMARY_KEYS} if summary else None,
-            "progress": None if summary else prog, "depth_m": depth, "dx_over_D": dx, "tank_over_D": tank,
+            "progress": None if summary else prog, "dx_over_D": dx, "tank_over_D": tank,
             "wall_seconds": wall, "legs": legs, "first_yield": fy["yield"], "peak_tension": fy["peak"]}
 
 
