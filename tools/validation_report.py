@@ -12,7 +12,7 @@ case_a_no_treatment, case_b_no_separation, solitary_h015, ..., focused_a010), as
 Every number the report shows of a run is first taken from its folder into a digest (one JSON
 object per run). With --archive, the digests are also kept in that folder, one NAME.json per run,
 and the report is written from the most advanced digest of each run: a finished run beats one in
-progress, then the later simulated time. Run folders do not outlive a session on this machine,
+progress, interrupted or failed, then the later simulated time. Run folders do not outlive a session on this machine,
 so the archive, committed with the report, is what lets runs made in different sessions stand
 in one report. Missing runs are listed as missing, not guessed; a run still going (or stopped
 without a summary) is listed with how far its timeseries.csv got. The wall time is the sum of
@@ -205,11 +205,13 @@ def digest(runs, name):
 
 
 def advancement(d):
-    """Orders two digests of one run: a finished run beats one in progress, then the later time."""
+    """Orders two digests of one run: a finished run (completed, or stopped by
+    run.stop_after_fracture) beats one in progress, interrupted or failed, then the later time."""
     if d is None:
         return (-1, 0.0)
-    if d.get("summary"):
-        return (1, d["summary"].get("t_end_nd") or 0.0)
+    s = d.get("summary")
+    if s:
+        return (1 if s.get("status") in ("completed", "stopped") else 0, s.get("t_end_nd") or 0.0)
     return (0, (d.get("progress") or {}).get("t") or 0.0)
 
 

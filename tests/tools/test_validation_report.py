@@ -151,6 +151,17 @@ class Archive(SyntheticRuns):
         self.write_progress(later, "case_b", 4.0)  # a rerun not as far along: the archive keeps t = 12
         self.assertIn("t = 12 sqrt(D/g), macro step 300", self.report(later, "--archive", self.archive))
 
+    def test_an_interrupted_run_gives_way_to_a_rerun_that_got_further(self):
+        first = os.path.join(self.runs, "first")
+        os.makedirs(os.path.join(first, "case_b"))
+        with open(os.path.join(first, "case_b", "summary.json"), "w") as f:
+            json.dump({"status": "interrupted", "depth_m": 0.4, "fracture_length_over_D": None,
+                       "pieces": 1, "t_end_nd": 30.7}, f)
+        self.assertIn("interrupted to t = 30.7", self.report(first, "--archive", self.archive))
+        later = os.path.join(self.runs, "later")
+        self.write_progress(later, "case_b", 35.0)
+        self.assertIn("t = 35 sqrt(D/g), macro step 300", self.report(later, "--archive", self.archive))
+
     def test_a_damaged_digest_is_named(self):
         with open(os.path.join(self.archive, "case_a.json"), "w") as f:
             f.write("{not json")
