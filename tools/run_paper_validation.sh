@@ -17,8 +17,8 @@
 #          Case A had not broken a bond by t = 48, so regular waves now run to t = 60.)
 #          The case files cap n (run.max_substeps): at the Eq. 14-15 default the floe yields in
 #          still water (docs/coupling.md, "Case A's floe in still water"), at D/60 and at D/80.
-# RUN names (default: all): case_a case_b case_a_no_treatment case_b_no_separation
-#          solitary_h015 solitary_h0225 solitary_h030 focused_a005 focused_a0075 focused_a010.
+# RUN names (default: all): case_a case_b case_a_surface_strength case_b_surface_strength
+#          case_a_no_treatment case_b_no_separation solitary_h015 solitary_h0225 solitary_h030 focused_a005 focused_a0075 focused_a010.
 # A finished run (summary.json "completed" or "stopped") is skipped; one with a checkpoint and no
 # finished summary is resumed (floecoupler run --resume); delete its folder to run it again.
 # FLOE_RUN_ARGS adds options to every run, e.g. FLOE_RUN_ARGS=--in-process.
@@ -30,25 +30,28 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 bin=${FLOECOUPLER:-$here/build/release/bin/floecoupler}
 [[ -x $bin ]] || { echo "run_paper_validation: $bin not built (cmake --preset release && cmake --build --preset release)" >&2; exit 2; }
 case $profile in paper|reduced) ;; *) echo "run_paper_validation: profile '$profile': expected paper or reduced" >&2; exit 2;; esac
-all=(case_a case_b solitary_h015 solitary_h030 solitary_h0225 case_b_no_separation case_a_no_treatment
+all=(case_a case_b case_b_surface_strength case_a_surface_strength solitary_h015 solitary_h030 solitary_h0225
+     case_b_no_separation case_a_no_treatment
      focused_a005 focused_a0075 focused_a010)
 (( $# > 0 )) && all=("$@")
 mkdir -p "$runs"
 
 case_file() {  # run name -> case file
   local base=${1%_no_*}
-  echo "$here/cases/paper/$base.yaml"
+  echo "$here/cases/paper/${base%_surface_strength}.yaml"
 }
 
 variant_sets() {  # run name -> the variant's --set arguments
   case $1 in
     *_no_treatment) echo "--set run.schedule=per_substep_force" ;;
     *_no_separation) echo "--set ice.separation=false" ;;
+    *_surface_strength) echo "--set ice.material.flexural_strength_at=surface" ;;
   esac
 }
 
 reduced_sets() {  # run name -> the reduced profile's --set arguments
   local base=${1%_no_*}
+  base=${base%_surface_strength}
   local common=(--set "fluid.tank.length=21 D" --set "fluid.water.length=21 D"
                 --set "ice.floe.left_edge=8 D" --set "fluid.sponge.length=5 D"
                 --set "run.stop_after_fracture=3 sqrt(D/g)"

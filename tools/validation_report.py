@@ -28,7 +28,17 @@ import sys
 
 EXPERIMENT = {"case_a": 1.625, "case_b": 0.875}          # Wang et al. (2000), Table 2 (by D)
 PAPER = {"case_a": 1.5675, "case_b": 0.9125, "case_a_no_treatment": 1.462}  # Table 2, Section 5.1.5
-REGULAR = ("case_a", "case_b", "case_a_no_treatment", "case_b_no_separation")
+REGULAR = ("case_a", "case_b", "case_a_surface_strength", "case_b_surface_strength", "case_a_no_treatment",
+           "case_b_no_separation")
+VARIANTS = ("_no_treatment: run.schedule=per_substep_force (Section 5.1.5); _no_separation: ice.separation=false "
+            "(Section 5.1.6); _surface_strength: ice.material.flexural_strength_at=surface, the particles' "
+            "strengths scaled by 1 - dx/th so that the floe fails when its surface fibre reaches sigma_f "
+            "(docs/ice-model.md).")
+
+
+def base_case(name):
+    """case_b_no_separation, case_b_surface_strength -> case_b."""
+    return name.split("_no_")[0].removesuffix("_surface_strength")
 SOLITARY = (("solitary_h015", 0.15), ("solitary_h0225", 0.225), ("solitary_h030", 0.3))
 FOCUSED = (("focused_a005", 0.05), ("focused_a0075", 0.075), ("focused_a010", 0.1))
 SUMMARY_KEYS = ("status", "depth_m", "fracture_length_over_D", "pieces", "piece_lengths_m",
@@ -259,7 +269,7 @@ def fmt(v, digits=4):
 
 
 def regular_row(name, d):
-    base = name.split("_no_")[0]
+    base = base_case(name)
     exp, pap = EXPERIMENT.get(base), PAPER.get(name)
     s = (d or {}).get("summary")
     if s is None:
@@ -298,6 +308,7 @@ def main():
              "| pieces | wall s (legs) | status |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     lines += [regular_row(name, best[name]) for name in REGULAR]
+    lines += ["", f"Variants: {VARIANTS}"]
     lines += ["", "## Solitary waves: first piece length (Section 5.2, Fig. 19)", "",
               "| H / D | pieces | first piece length / D | status |", "|---|---|---|---|"]
     for name, h in SOLITARY:

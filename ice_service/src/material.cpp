@@ -20,7 +20,7 @@ DruckerPrager derive_drucker_prager(const Material& m) {
   dp.xi = 6.0 * std::cos(phi) / (sqrt3 * (3.0 - sp));  // (A.6)
   // (A.9): sigma_c = ratio sigma_f; phi = asin((sigma_c - sigma_t) / (sigma_c + sigma_t)) fixes
   // sigma_t; c_0 = sigma_c sigma_t / (sigma_c - sigma_t) tan(phi) is the Mohr-Coulomb cohesion.
-  dp.compressive_strength = m.compressive_to_flexural * m.flexural_strength;
+  dp.compressive_strength = m.compressive_to_flexural * m.flexural_strength * m.strength_scale;
   dp.tensile_strength = dp.compressive_strength * (1.0 - sp) / (1.0 + sp);
   dp.cohesion0 = dp.compressive_strength * dp.tensile_strength /
                  (dp.compressive_strength - dp.tensile_strength) * std::tan(phi);

@@ -85,6 +85,9 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
   if (std::lround(cfg.floe.length / cfg.dx) < 2)
     floe.fail("length", "is " + num(cfg.floe.length) + " m, fewer than two particles of dx = " +
                             num(cfg.dx) + " m; expected length >= 2 dx");
+  if (ice.child("material").choice("flexural_strength_at", {"particles", "surface"}, "particles") ==
+      "surface")
+    cfg.material.strength_scale = flexural_strength_scale(cfg.dx, cfg.floe.thickness);
 
   if (auto n = ice.optional_child("numerics")) {
     cfg.cfl = n->positive("cfl", cfg.cfl);

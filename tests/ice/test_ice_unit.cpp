@@ -476,6 +476,26 @@ TEST(IceUnit, RefusesBadMaterialWithTheKey) {
                   "ice.floe.thickness"));
 }
 
+// flexural_strength_at: surface scales the strengths so the outermost particle row (at 1 - dx/th
+// of the fibre distance) yields when the surface fibre would reach sigma_f.
+TEST(IceUnit, SurfaceFlexuralStrengthScalesTheYieldByTheOuterRowsFibreDistance) {
+  const std::string head = "ice:\n  dx: 0.01\n  floe: {length: 1.0, thickness: 0.04}\n  material:\n"
+                           "    youngs_modulus: 1.0e9\n    flexural_strength: 5.0e5\n";
+  auto yield_of = [&](const std::string& extra) {
+    const auto root = config::Section::parse_text(head + extra, "case.yaml");
+    const IceConfig c = parse_ice_section(root.child("ice"));
+    root.finish();
+    return plane_strain_tensile_yield(derive_drucker_prager(c.material), c.material.poisson_ratio);
+  };
+  const double paper = yield_of(""), particles = yield_of("    flexural_strength_at: particles\n");
+  const double surface = yield_of("    flexural_strength_at: surface\n");
+  EXPECT_EQ(paper, particles);
+  EXPECT_NEAR(surface / paper, 0.75, 1e-12);  // 4 rows: the outer centres at 3/4 of th/2
+  const std::string bad = parse_error(head + "    flexural_strength_at: top\n");
+  EXPECT_EQ(bad.find("case.yaml: ice.material.flexural_strength_at:"), 0u) << bad;
+  EXPECT_NE(bad.find("surface"), std::string::npos) << bad;
+}
+
 TEST(IceUnit, ParsesGroupsAndDefaults) {
   const auto root = config::Section::parse_text(
       "ice:\n  floe: {length: 1.0, thickness: 0.1, left_edge: 2.0, bottom: -0.09}\n"

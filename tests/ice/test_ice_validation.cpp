@@ -346,5 +346,22 @@ TEST(IceValidation, ThreePointBendingCracksAtFlexuralStrengthAndSplits) {
               1e3 * r.half_gap);
 }
 
+// At d/dx = 10 the outermost rows sit at 0.9 of the fibre distance, and with A.9's strengths as
+// they are the beam fails at 1.175 sigma_f of the formula (measured). flexural_strength_at:
+// surface scales the strengths by that 0.9 (Material::strength_scale), so the same beam fails
+// at 0.9 times that load: 1.07 sigma_f, the rest being the load pad (2.5% off the mid-span
+// moment) and the softening on to eps_p = 0.1, as at d/dx = 20 (1.08 with its rows at 0.95).
+TEST(IceValidation, SurfaceFlexuralStrengthMakesACoarseBeamFailAtSigmaF) {
+  const BendingResult as_is = run_bending({"ice.dx=0.01"});
+  const BendingResult surface = run_bending({"ice.dx=0.01", "ice.material.flexural_strength_at=surface"});
+  ASSERT_GT(as_is.failure_stress, 0.0) << "the beam never failed";
+  ASSERT_GT(surface.failure_stress, 0.0) << "the beam never failed with flexural_strength_at: surface";
+  EXPECT_NEAR(surface.failure_stress / as_is.failure_stress, 0.9, 0.02);
+  EXPECT_NEAR(surface.failure_stress / surface.sigma_f, 1.0, 0.08);
+  std::printf("[ measure  ] bending at d/dx = 10: plastic strain 0.1 at %.3f sigma_f with the strengths as "
+              "they are, %.3f sigma_f with flexural_strength_at: surface\n",
+              as_is.failure_stress / as_is.sigma_f, surface.failure_stress / surface.sigma_f);
+}
+
 }  // namespace
 }  // namespace floe::ice

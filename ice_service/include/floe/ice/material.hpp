@@ -16,7 +16,18 @@ struct Material {
   // (docs/ice-model.md).
   double softening = 1000.0;
   double residual_ratio = 1.0 / 50.0;   // c_r / c_0 (A.9)
+  // The strengths a particle yields at over the case's: 1 (the paper's A.9 as written) or, with
+  // ice.material.flexural_strength_at: surface, 1 - dx / thickness (see flexural_strength_scale).
+  double strength_scale = 1.0;
 };
+
+// A flexural strength is measured as the outer-fibre stress 6 M / th^2 of a beam at failure. An
+// SPH floe of th / dx particle rows evaluates its stress at the particle centres, the outermost
+// at (1 - dx / th) of the fibre distance, so with A.9's strengths as they are it fails at a
+// moment 1 / (1 - dx / th) too large (4/3 at the paper's th = 4 dx). Scaling the strengths by
+// this factor makes the floe fail at the measured moment; it lowers the compressive strength by
+// the same factor, so it is meant for floes that fail in bending.
+inline double flexural_strength_scale(double dx, double thickness) { return 1.0 - dx / thickness; }
 
 // Constants the constitutive update uses.
 struct DruckerPrager {
