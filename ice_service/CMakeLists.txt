@@ -1,6 +1,7 @@
 # Ice solver library (issue 4). ice_service/main.cpp (the service) is wired elsewhere.
 add_library(floe_ice
   src/material.cpp
+  src/floating_beam.cpp
   src/constitutive.cpp
   src/bonds.cpp
   src/separation.cpp

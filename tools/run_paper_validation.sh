@@ -23,6 +23,7 @@
 # finished summary is resumed (floecoupler run --resume); delete its folder to run it again.
 # FLOE_RUN_ARGS adds options to every run, e.g. FLOE_RUN_ARGS=--in-process.
 set -euo pipefail
+{  # bash reads a { } block whole before it runs it: editing this file during a run is safe
 runs=${1:?usage: tools/run_paper_validation.sh RUNS_DIR [paper|reduced] [RUN ...]}
 profile=${2:-reduced}
 shift $(( $# >= 2 ? 2 : 1 ))
@@ -73,14 +74,16 @@ for name in "${all[@]}"; do
     continue
   fi
   read -r -a user_args <<< "${FLOE_RUN_ARGS:-}"
+  read -r -a extra <<< "$(variant_sets "$name")"
   if [[ -d $out/checkpoint ]] && compgen -G "$out/checkpoint/step_*" > /dev/null; then
     echo "run_paper_validation: $name resumed from $out"
-    cmd=("$bin" run --resume "$out" --no-progress "${user_args[@]}")
+    # The variant's sets again: a variant folder may start from another run's checkpoint taken
+    # before the variant's physics mattered (docs/validation-notes.md, session 9).
+    cmd=("$bin" run --resume "$out" --no-progress "${extra[@]}" "${user_args[@]}")
   else
     rm -rf "$out" "$runs/$name.legs"
     args=()
     if [[ $profile == reduced ]]; then mapfile -t args < <(reduced_sets "$name"); fi
-    read -r -a extra <<< "$(variant_sets "$name")"
     echo "run_paper_validation: $name ($profile) -> $out"
     cmd=("$bin" run "$(case_file "$name")" --out "$out" --no-progress "${args[@]}" "${extra[@]}" "${user_args[@]}")
   fi
@@ -92,3 +95,5 @@ for name in "${all[@]}"; do
 done
 /usr/bin/python3 "$here/tools/validation_report.py" "$runs" --archive "$here/docs/validation-runs" \
   --out "$here/docs/validation.md"
+exit 0
+}

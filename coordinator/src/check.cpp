@@ -1,6 +1,9 @@
 #include "floe/coordinator/check.hpp"
 
 #include <chrono>
+#include <cstdio>
+#include <numbers>
+#include <string>
 #include <cmath>
 #include <iostream>
 
@@ -9,9 +12,45 @@
 #include "floe/coordinator/run.hpp"
 #include "floe/coordinator/schedule.hpp"
 #include "floe/fluid_service/handler.hpp"
+#include "floe/fluid/wavemaker.hpp"
+#include "floe/ice/floating_beam.hpp"
+#include "floe/ice/material.hpp"
 #include "floe/ice_service/handler.hpp"
 
 namespace floe::coordinator {
+
+namespace {
+
+// A regular wave on a floe: the thin-beam estimate of its bending against its strength, so a
+// user sees before a long run whether the wave should break it (docs/ice-model.md).
+void print_beam_estimate(const Case& c, std::ostream& out) {
+  const config::Section root = config::Section::parse_text(c.text, c.file);
+  const fluid::FluidConfig fc = fluid_service::config_from_case(root);
+  if (fc.wavemaker.type != fluid::WavemakerType::regular) return;
+  const ice::IceConfig ic = ice_service::config_from_case(root);
+  const ice::FloatingBeam beam{ic.material.youngs_modulus, ic.material.poisson_ratio, ic.floe.thickness,
+                               ic.floe.length, ic.material.density, fc.rho0, fc.gravity};
+  const double omega = 2.0 * std::numbers::pi / fc.wavemaker.period;
+  const ice::WaveBending b =
+      ice::wave_bending(beam, 0.5 * fc.wavemaker.height, fluid::wavenumber(omega, fc.depth, fc.gravity), omega);
+  const double sigma_f = ic.material.flexural_strength;
+  // The outer particle rows sit at (1 - dx/th) of the fibre distance; they yield at sigma_f
+  // scaled by strength_scale.
+  const double fibre_at_yield = ic.material.strength_scale / ice::flexural_strength_scale(ic.dx, ic.floe.thickness);
+  const bool surface = ic.material.strength_scale < 1.0;
+  const std::string in_depths =
+      c.run.depth_m > 0.0 ? " (" + std::to_string(b.x_from_edge / c.run.depth_m).substr(0, 4) + " D)" : "";
+  char line[480];
+  std::snprintf(line, sizeof line,
+                "  beam theory   fibre stress %.3g kPa = %.2f sigma_f, %.3g m%s from the up-wave edge (a free thin\n"
+                "                beam in the incident wave); this floe yields at a fibre stress of %.2f sigma_f\n"
+                "                (%ld particle rows, flexural_strength_at: %s)\n",
+                1e-3 * b.surface_stress, b.surface_stress / sigma_f, b.x_from_edge, in_depths.c_str(), fibre_at_yield,
+                std::lround(ic.floe.thickness / ic.dx), surface ? "surface" : "particles");
+  out << line;
+}
+
+}  // namespace
 
 int check_case(const std::string& file, const std::vector<std::string>& overrides, std::ostream& out) {
   Case c;
@@ -53,6 +92,7 @@ int check_case(const std::string& file, const std::vector<std::string>& override
                "                corner) can be pumped by the frozen force until it yields the floe; set\n"
                "                fluid.ice_interface.alpha: 0.1 (docs/coupling.md, \"Water stranded on the floe\")\n";
     }
+    if (ice && fluid) print_beam_estimate(c, out);
     out << "  t_end         " << c.run.t_end_s << " s";
     if (c.run.depth_m > 0) out << " (" << c.run.t_end_s * std::sqrt(9.81 / c.run.depth_m) << " sqrt(D/g))";
     out << "\n  macro steps   about " << std::ceil(steps) << " (the fluid bound changes with the flow)\n";

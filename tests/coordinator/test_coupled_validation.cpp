@@ -185,6 +185,24 @@ TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
   fs::remove_all(out);
 }
 
+// floecoupler check gives a regular-wave case the thin-beam estimate of its floe's bending: case
+// B's wave (H = 0.1 D, T = 7.43) bends its 2 D floe to 0.87 sigma_f at mid-length (the Python
+// cross-check of docs/validation-notes.md, session 9, gives 10.85 kPa at 1.00 D), and the floe
+// of 4 particle rows yields at 4/3 of sigma_f unless flexural_strength_at: surface.
+TEST(BeamTheory, CheckGivesCaseBsFloeItsFibreStressAndWhereItYields) {
+  const fs::path log = fs::temp_directory_path() / ("floe_val_beam_" + std::to_string(getpid()) + ".log");
+  const std::string paper = std::string(FLOE_SOURCE_DIR) + "/cases/paper/case_b.yaml";
+  ASSERT_EQ(run("check " + paper, log), 0) << slurp(log);
+  std::string out = slurp(log);
+  EXPECT_NE(out.find("beam theory   fibre stress 10.8 kPa = 0.87 sigma_f, 0.4 m (1.00 D) from the up-wave edge"),
+            std::string::npos) << out;
+  EXPECT_NE(out.find("yields at a fibre stress of 1.33 sigma_f"), std::string::npos) << out;
+  ASSERT_EQ(run("check " + paper + " --set ice.material.flexural_strength_at=surface", log), 0) << slurp(log);
+  out = slurp(log);
+  EXPECT_NE(out.find("yields at a fibre stress of 1.00 sigma_f"), std::string::npos) << out;
+  fs::remove(log);
+}
+
 // floecoupler check names the fluid-ice viscosity and warns when stranded water could be pumped.
 TEST(StrandedWater, CheckWarnsBelowTheInterfaceViscosityThatHoldsIt) {
   const fs::path log = fs::temp_directory_path() / ("floe_val_check_" + std::to_string(getpid()) + ".log");

@@ -12,6 +12,7 @@
 #include "floe/ice/ice_solver.hpp"
 #include "floe/ice/reference_configuration.hpp"
 #include "floe/ice/separation.hpp"
+#include "floe/ice/floating_beam.hpp"
 #include "floe/ice/sfdi.hpp"
 #include "floe/sph/kernel.hpp"
 
@@ -494,6 +495,39 @@ TEST(IceUnit, SurfaceFlexuralStrengthScalesTheYieldByTheOuterRowsFibreDistance) 
   const std::string bad = parse_error(head + "    flexural_strength_at: top\n");
   EXPECT_EQ(bad.find("case.yaml: ice.material.flexural_strength_at:"), 0u) << bad;
   EXPECT_NE(bad.find("surface"), std::string::npos) << bad;
+}
+
+// A floe far stiffer and shorter than the wave heaves and pitches with it, and bends under what
+// is left of the wave's pressure, rho_w g a (1 - k^2 x^2 / 2) less its mean: at a crest the
+// moment at mid-length is rho_w g a k^2 L^4 / 384.
+TEST(IceUnit, FloatingBeamStiffAndShortGivesTheRigidBodyMoment) {
+  FloatingBeam b;
+  b.youngs_modulus = 1.0e15;
+  b.thickness = 0.02;
+  b.length = 0.5;
+  const double a = 0.01, k = 0.1, omega = 1e-3;
+  const WaveBending w = wave_bending(b, a, k, omega);
+  const double moment = b.water_density * b.gravity * a * k * k * std::pow(b.length, 4) / 384.0;
+  EXPECT_NEAR(w.surface_stress / (6.0 * moment / (b.thickness * b.thickness)), 1.0, 1e-3);
+  EXPECT_NEAR(w.x_from_edge, 0.5 * b.length, b.length / 400.0);
+}
+
+// A floe many characteristic lengths (E'I / rho_w g)^(1/4) long follows the forced wave away from
+// its ends: the curvature there is k^2 rho_w g a / (E'I k^4 + rho_w g - rho_I th omega^2), and
+// the free ends only add to it nearby.
+TEST(IceUnit, FloatingBeamLongAndSoftFollowsTheForcedCurvature) {
+  FloatingBeam b;
+  b.youngs_modulus = 1.0e8;
+  b.thickness = 0.02;
+  const double Ep = b.youngs_modulus / (1 - b.poisson_ratio * b.poisson_ratio);
+  const double EI = Ep * std::pow(b.thickness, 3) / 12.0;
+  const double a = 0.01, k = 3.0, omega = std::sqrt(9.81 * k);
+  const double K = b.water_density * b.gravity - b.ice_density * b.thickness * omega * omega;
+  const double forced = 0.5 * Ep * b.thickness * k * k * b.water_density * b.gravity * a / (EI * std::pow(k, 4) + K);
+  b.length = 40.0 * std::pow(EI / (b.water_density * b.gravity), 0.25);
+  const WaveBending w = wave_bending(b, a, k, omega);
+  EXPECT_GE(w.surface_stress, forced * 0.999);
+  EXPECT_LT(w.surface_stress, forced * 1.5);
 }
 
 TEST(IceUnit, ParsesGroupsAndDefaults) {

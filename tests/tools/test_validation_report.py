@@ -101,6 +101,20 @@ class ValidationReport(SyntheticRuns):
         self.assertEqual(r[3], "-")
         self.assertEqual(r[-1], "completed to t = 58 sqrt(D/g), no piece boundary")
 
+    def test_a_variant_is_compared_with_its_base_cases_experiment(self):
+        v = os.path.join(self.runs, "case_b_surface_strength")
+        os.makedirs(v)
+        with open(os.path.join(v, "summary.json"), "w") as f:
+            json.dump({"status": "stopped", "depth_m": 0.4, "fracture_length_over_D": 0.9, "pieces": 2,
+                       "fracture_events": [{"t_s": 7.0, "x_m": 3.56}]}, f)
+        out = os.path.join(self.runs, "variant.md")
+        subprocess.run([sys.executable, REPORT, self.runs, "--out", out], check=True, capture_output=True)
+        with open(out) as f:
+            self.text = f.read()
+        r = self.row("case_b_surface_strength")
+        self.assertEqual(r[3:8], ["0.9", "0.875", "2.9%", "-", "-"])  # the paper ran no such variant
+        self.assertIn("_surface_strength: ice.material.flexural_strength_at=surface", self.text)
+
 
 def tables(text):
     """The report without its first paragraph and its Runs section (which name the sources)."""
