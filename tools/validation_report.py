@@ -118,21 +118,25 @@ def ice_snapshots(runs, name):
 
 def first_yield(runs, name, depth, strain=0.1):
     """The first ice snapshot whose accumulated plastic strain reaches `strain` (the paper's
-    breaking indicator, Section 5.1.2), and the largest tensile sxx in the snapshots before it.
-    Returns {"yield": (t / sqrt(D/g), x / D) or None, "peak": (t / sqrt(D/g), x / D, sxx Pa) or None};
+    breaking indicator, Section 5.1.2), the largest tensile sxx in the snapshots before it, and
+    where the strain ended up largest (the crack, when the yield spread over several places first).
+    Returns {"yield": (t / sqrt(D/g), x / D) or None, "peak": (t / sqrt(D/g), x / D, sxx Pa) or None,
+    "crack": (t / sqrt(D/g), x / D, eps_p) of the last snapshot past `strain`, or None};
     x is from the floe's up-wave edge in that snapshot (for the yield: the strain-weighted centre
-    of the particles past `strain`)."""
-    result = {"yield": None, "peak": None}
+    of the particles past `strain`; for the crack: the particle with the largest strain)."""
+    result = {"yield": None, "peak": None, "crack": None}
     if not depth:
         return result
     unit = (depth / 9.81) ** 0.5
     for t, x, e, sxx in ice_snapshots(runs, name):
         if e.max() >= strain:
-            hot = e >= strain
-            centre = float((x[hot] * e[hot]).sum() / e[hot].sum() - x.min())
-            result["yield"] = (t / unit, centre / depth)
-            break
-        if sxx is not None and (result["peak"] is None or sxx.max() > result["peak"][2]):
+            k = int(e.argmax())
+            result["crack"] = (t / unit, float(x[k] - x.min()) / depth, float(e[k]))
+            if result["yield"] is None:
+                hot = e >= strain
+                centre = float((x[hot] * e[hot]).sum() / e[hot].sum() - x.min())
+                result["yield"] = (t / unit, centre / depth)
+        elif sxx is not None and (result["peak"] is None or sxx.max() > result["peak"][2]):
             k = int(sxx.argmax())
             result["peak"] = (t / unit, float(x[k] - x.min()) / depth, float(sxx[k]))
     return result
@@ -192,6 +196,11 @@ def yield_text(digest, experiment):
         cells.append(f"{x:.3g}{err(x)}, {sxx / 1e3:.3g} kPa at {fmt(t, 3)}")
     else:
         cells.append("-")
+    if digest and digest.get("crack"):
+        t, x, e = digest["crack"]
+        cells.append(f"{x:.3g}{err(x)}, {e:.3g} at {fmt(t, 3)}")
+    else:
+        cells.append("-")
     return " | ".join(cells)
 
 
@@ -211,7 +220,8 @@ def digest(runs, name):
             "digested": datetime.date.today().isoformat(),
             "summary": {k: summary.get(k) for k in SUMMARY_KEYS} if summary else None,
             "progress": None if summary else prog, "dx_over_D": dx, "tank_over_D": tank,
-            "wall_seconds": wall, "legs": legs, "first_yield": fy["yield"], "peak_tension": fy["peak"]}
+            "wall_seconds": wall, "legs": legs, "first_yield": fy["yield"], "peak_tension": fy["peak"],
+            "crack": fy["crack"]}
 
 
 def advancement(d):
@@ -305,8 +315,9 @@ def main():
              "| case | dx | tank | fracture length / D | experiment | error vs exp. | paper | error vs paper "
              "| first fracture t / sqrt(D/g) | first yield x / D (error vs exp.) at t / sqrt(D/g) "
              "| peak tension before the yield: x / D (error vs exp.), sxx at t / sqrt(D/g) "
+             "| largest plastic strain, last snapshot: x / D (error vs exp.), eps_p at t / sqrt(D/g) "
              "| pieces | wall s (legs) | status |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     lines += [regular_row(name, best[name]) for name in REGULAR]
     lines += ["", f"Variants: {VARIANTS}"]
     lines += ["", "## Solitary waves: first piece length (Section 5.2, Fig. 19)", "",

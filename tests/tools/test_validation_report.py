@@ -47,7 +47,7 @@ class SyntheticRuns(unittest.TestCase):
         snap = os.path.join(a, "snapshots")
         write_snapshot(os.path.join(snap, "ice_000000.h5"), 0.5, x, [0, 0.05, 0.09, 0, 0], [1e3, 2e4, -3e4, 5e3, 0])
         write_snapshot(os.path.join(snap, "ice_000001.h5"), 1.0, x, [0, 0.05, 0.1, 0.3, 0], [0, 0, 4e4, 0, 0])
-        write_snapshot(os.path.join(snap, "ice_000002.h5"), 1.5, x, [0.9] * 5, [5e4] * 5)
+        write_snapshot(os.path.join(snap, "ice_000002.h5"), 1.5, x, [0.9, 0.9, 0.9, 1.2, 0.9], [5e4] * 5)
         c = os.path.join(runs, "case_b_no_separation")
         os.makedirs(c)
         with open(os.path.join(c, "summary.json"), "w") as f:
@@ -88,8 +88,13 @@ class ValidationReport(SyntheticRuns):
         # 0.75 D is 54% short of 1.625; t = 0.5 s = 2.476 sqrt(D/g)
         self.assertEqual(self.row("case_a")[10], "0.75 (54%), 20 kPa at 2.48")
 
+    def test_the_crack_is_where_the_last_snapshot_has_the_largest_strain(self):
+        # 3.9 m is 0.7 m = 1.75 D from the edge, 7.7% past 1.625; t = 1.5 s = 7.427 sqrt(D/g)
+        self.assertEqual(self.row("case_a")[11], "1.75 (8%), 1.2 at 7.43")
+        self.assertEqual(self.row("case_b_no_separation")[11], "-")
+
     def test_legs_are_summed(self):
-        self.assertEqual(self.row("case_a")[12], "300 (2)")
+        self.assertEqual(self.row("case_a")[13], "300 (2)")
 
     def test_run_in_progress_and_runs_missing(self):
         self.assertRegex(self.row("case_b")[-1],
