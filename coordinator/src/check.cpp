@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cstdio>
 #include <numbers>
-#include <string>
 #include <cmath>
 #include <iostream>
 
@@ -38,14 +37,14 @@ void print_beam_estimate(const Case& c, std::ostream& out) {
   // scaled by strength_scale.
   const double fibre_at_yield = ic.material.strength_scale / ice::flexural_strength_scale(ic.dx, ic.floe.thickness);
   const bool surface = ic.material.strength_scale < 1.0;
-  const std::string in_depths =
-      c.run.depth_m > 0.0 ? " (" + std::to_string(b.x_from_edge / c.run.depth_m).substr(0, 4) + " D)" : "";
+  char in_depths[32] = "";
+  if (c.run.depth_m > 0.0) std::snprintf(in_depths, sizeof in_depths, " (%.2f D)", b.x_from_edge / c.run.depth_m);
   char line[480];
   std::snprintf(line, sizeof line,
                 "  beam theory   fibre stress %.3g kPa = %.2f sigma_f, %.3g m%s from the up-wave edge (a free thin\n"
                 "                beam in the incident wave); this floe yields at a fibre stress of %.2f sigma_f\n"
                 "                (%ld particle rows, flexural_strength_at: %s)\n",
-                1e-3 * b.surface_stress, b.surface_stress / sigma_f, b.x_from_edge, in_depths.c_str(), fibre_at_yield,
+                1e-3 * b.surface_stress, b.surface_stress / sigma_f, b.x_from_edge, in_depths, fibre_at_yield,
                 std::lround(ic.floe.thickness / ic.dx), surface ? "surface" : "particles");
   out << line;
 }
