@@ -18,7 +18,8 @@
 #          The case files cap n (run.max_substeps): at the Eq. 14-15 default the floe yields in
 #          still water (docs/coupling.md, "Case A's floe in still water"), at D/60 and at D/80.
 # RUN names (default: all): case_a case_b case_a_surface_strength case_b_surface_strength
-#          case_a_no_treatment case_b_no_separation solitary_h015 solitary_h0225 solitary_h030 focused_a005 focused_a0075 focused_a010.
+#          case_a_no_treatment case_b_no_separation solitary_h015 solitary_h0225 solitary_h030
+#          focused_a005 focused_a0075 focused_a010.
 # A finished run (summary.json "completed" or "stopped") is skipped; one with a checkpoint and no
 # finished summary is resumed (floecoupler run --resume); delete its folder to run it again.
 # FLOE_RUN_ARGS adds options to every run, e.g. FLOE_RUN_ARGS=--in-process.
@@ -37,9 +38,13 @@ all=(case_a case_b case_b_surface_strength case_a_surface_strength solitary_h015
 (( $# > 0 )) && all=("$@")
 mkdir -p "$runs"
 
-case_file() {  # run name -> case file
+base_case() {  # run name -> its case: case_b_no_separation, case_b_surface_strength -> case_b
   local base=${1%_no_*}
-  echo "$here/cases/paper/${base%_surface_strength}.yaml"
+  echo "${base%_surface_strength}"
+}
+
+case_file() {  # run name -> case file
+  echo "$here/cases/paper/$(base_case "$1").yaml"
 }
 
 variant_sets() {  # run name -> the variant's --set arguments
@@ -51,8 +56,8 @@ variant_sets() {  # run name -> the variant's --set arguments
 }
 
 reduced_sets() {  # run name -> the reduced profile's --set arguments
-  local base=${1%_no_*}
-  base=${base%_surface_strength}
+  local base
+  base=$(base_case "$1")
   local common=(--set "fluid.tank.length=21 D" --set "fluid.water.length=21 D"
                 --set "ice.floe.left_edge=8 D" --set "fluid.sponge.length=5 D"
                 --set "run.stop_after_fracture=3 sqrt(D/g)"

@@ -35,14 +35,15 @@ VARIANTS = ("_no_treatment: run.schedule=per_substep_force (Section 5.1.5); _no_
             "strengths scaled by 1 - dx/th so that the floe fails when its surface fibre reaches sigma_f "
             "(docs/ice-model.md).")
 
-
-def base_case(name):
-    """case_b_no_separation, case_b_surface_strength -> case_b."""
-    return name.split("_no_")[0].removesuffix("_surface_strength")
 SOLITARY = (("solitary_h015", 0.15), ("solitary_h0225", 0.225), ("solitary_h030", 0.3))
 FOCUSED = (("focused_a005", 0.05), ("focused_a0075", 0.075), ("focused_a010", 0.1))
 SUMMARY_KEYS = ("status", "depth_m", "fracture_length_over_D", "pieces", "piece_lengths_m",
                 "fracture_events", "t_end_nd", "wall_seconds")
+
+
+def base_case(name):
+    """case_b_no_separation, case_b_surface_strength -> case_b."""
+    return name.split("_no_")[0].removesuffix("_surface_strength")
 
 
 def load(runs, name):

@@ -1,10 +1,10 @@
 #include "floe/coordinator/check.hpp"
 
 #include <chrono>
-#include <cstdio>
-#include <numbers>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <numbers>
 
 #include "floe/coordinator/case_file.hpp"
 #include "floe/coordinator/peer.hpp"
