@@ -94,6 +94,31 @@ def wall_seconds(runs, name, summary):
     return (summary or {}).get("wall_seconds"), 1
 
 
+def first_plastic(runs, name, depth):
+    """(t / sqrt(D/g), x / D) of the first step with any plastic strain, x being where the floe's
+    largest principal stress was on the step before (along the floe from its up-wave edge as it
+    lay at t = 0): where the stress reached the yield surface first. From timeseries.csv; None
+    without a yield, a depth or the columns (runs older than ice_max_principal_stress_along_m)."""
+    if not depth:
+        return None
+    try:
+        with open(os.path.join(runs, name, "timeseries.csv")) as f:
+            header = f.readline().strip().split(",")
+            t_col, e_col, x_col = (header.index(k) for k in ("t_s", "max_plastic_strain", "ice_max_principal_stress_along_m"))
+            before = None
+            for line in f:
+                row = line.strip().split(",")
+                if len(row) != len(header):
+                    continue
+                if float(row[e_col]) > 0:
+                    x = float((before or row)[x_col])
+                    return float(row[t_col]) / (depth / 9.81) ** 0.5, x / depth
+                before = row
+    except (OSError, ValueError):
+        return None
+    return None
+
+
 def first_fracture_time(summary):
     events = summary.get("fracture_events") or []
     if not events:
@@ -117,14 +142,29 @@ def ice_snapshots(runs, name):
             yield float(h.attrs.get("time", "nan")), h["x"][:], h["plastic_strain"][:], sxx
 
 
+SITE_GAP = 0.1  # D: yield places further apart than this along the floe are separate sites
+
+
+def yield_sites(x, e, strain, gap):
+    """The strain-weighted centre of each group of particles with e >= strain, a group ending
+    where the next such particle is more than `gap` further along x. In order of x."""
+    import numpy as np
+    hot = np.flatnonzero(e >= strain)
+    hot = hot[np.argsort(x[hot])]
+    groups = np.split(hot, np.flatnonzero(np.diff(x[hot]) > gap) + 1)
+    return [float((x[g] * e[g]).sum() / e[g].sum()) for g in groups]
+
+
 def first_yield(runs, name, depth, strain=0.1):
     """The first ice snapshot whose accumulated plastic strain reaches `strain` (the paper's
     breaking indicator, Section 5.1.2), the largest tensile sxx in the snapshots before it, and
     where the strain ended up largest (the crack, when the yield spread over several places first).
-    Returns {"yield": (t / sqrt(D/g), x / D) or None, "peak": (t / sqrt(D/g), x / D, sxx Pa) or None,
+    Returns {"yield": (t / sqrt(D/g), [x / D of each yield site]) or None,
+    "peak": (t / sqrt(D/g), x / D, sxx Pa) or None,
     "crack": (t / sqrt(D/g), x / D, eps_p) of the last snapshot past `strain`, or None};
     x is from the floe's up-wave edge in that snapshot (for the yield: the strain-weighted centre
-    of the particles past `strain`; for the crack: the particle with the largest strain)."""
+    of each site, a site being particles past `strain` less than SITE_GAP apart along the floe;
+    for the crack: the particle with the largest strain)."""
     result = {"yield": None, "peak": None, "crack": None}
     if not depth:
         return result
@@ -134,9 +174,7 @@ def first_yield(runs, name, depth, strain=0.1):
             k = int(e.argmax())
             result["crack"] = (t / unit, float(x[k] - x.min()) / depth, float(e[k]))
             if result["yield"] is None:
-                hot = e >= strain
-                centre = float((x[hot] * e[hot]).sum() / e[hot].sum() - x.min())
-                result["yield"] = (t / unit, centre / depth)
+                result["yield"] = (t / unit, [c / depth for c in yield_sites(x - x.min(), e, strain, SITE_GAP * depth)])
         elif sxx is not None and (result["peak"] is None or sxx.max() > result["peak"][2]):
             k = int(sxx.argmax())
             result["peak"] = (t / unit, float(x[k] - x.min()) / depth, float(sxx[k]))
@@ -183,15 +221,19 @@ def geometry(runs, name):
 
 
 def yield_text(digest, experiment):
-    """'first yield | peak tension before it' cells."""
+    """'first yield | peak tension before it | crack' cells."""
     def err(x):
         return f" ({abs(x - experiment) / experiment:.0%})" if experiment else ""
     cells = []
+    parts = []
+    if digest and digest.get("first_plastic"):
+        t, x = digest["first_plastic"]
+        parts.append(f"{x:.3g}{err(x)} at {fmt(t, 3)}")
     if digest and digest.get("first_yield"):
-        t, x = digest["first_yield"]
-        cells.append(f"{x:.3g}{err(x)} at {fmt(t, 3)}")
-    else:
-        cells.append("-")
+        t, sites = digest["first_yield"]
+        sites = sites if isinstance(sites, list) else [sites]  # archives before the sites: one centre
+        parts.append(f"past 0.1 at {fmt(t, 3)}: " + ", ".join(f"{x:.3g}{err(x)}" for x in sites))
+    cells.append("; ".join(parts) or "-")
     if digest and digest.get("peak_tension"):
         t, x, sxx = digest["peak_tension"]
         cells.append(f"{x:.3g}{err(x)}, {sxx / 1e3:.3g} kPa at {fmt(t, 3)}")
@@ -221,7 +263,8 @@ def digest(runs, name):
             "digested": datetime.date.today().isoformat(),
             "summary": {k: summary.get(k) for k in SUMMARY_KEYS} if summary else None,
             "progress": None if summary else prog, "dx_over_D": dx, "tank_over_D": tank,
-            "wall_seconds": wall, "legs": legs, "first_yield": fy["yield"], "peak_tension": fy["peak"],
+            "wall_seconds": wall, "legs": legs, "first_plastic": first_plastic(runs, name, depth),
+            "first_yield": fy["yield"], "peak_tension": fy["peak"],
             "crack": fy["crack"]}
 
 
@@ -314,7 +357,7 @@ def main():
              "What the runs show, and what to run next: docs/validation-notes.md.", "",
              "## Fracture length, regular waves (Section 5.1.2, Table 2)", "",
              "| case | dx | tank | fracture length / D | experiment | error vs exp. | paper | error vs paper "
-             "| first fracture t / sqrt(D/g) | first yield x / D (error vs exp.) at t / sqrt(D/g) "
+             "| first fracture t / sqrt(D/g) | first yield (eps_p > 0): x / D (error vs exp.) at t / sqrt(D/g); each site past eps_p 0.1 "
              "| peak tension before the yield: x / D (error vs exp.), sxx at t / sqrt(D/g) "
              "| largest plastic strain, last snapshot: x / D (error vs exp.), eps_p at t / sqrt(D/g) "
              "| pieces | wall s (legs) | status |",

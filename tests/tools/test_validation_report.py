@@ -23,7 +23,7 @@ def write_snapshot(path, time_s, x, strain, sxx):
         h["x"] = np.asarray(x, dtype=float)
         h["plastic_strain"] = np.asarray(strain, dtype=float)
         h["sxx"] = np.asarray(sxx, dtype=float)
-        h["y"] = np.asarray([0.0, 0.01, 0.0, 0.01, 0.0][: len(x)], dtype=float)
+        h["y"] = np.asarray([0.01 * (k % 2) for k in range(len(x))], dtype=float)
 
 
 class SyntheticRuns(unittest.TestCase):
@@ -37,17 +37,23 @@ class SyntheticRuns(unittest.TestCase):
                        "fracture_events": [{"t_s": 8.0, "x_m": 12.0}], "wall_seconds": 5.0}, f)
         with open(os.path.join(a, "case.yaml"), "w") as f:
             f.write("units: {D: 0.4}\nfluid:\n  dx: 0.0125 D\n  tank: {length: 18 D}\n")
+        # Plastic strain first at t = 0.95 s. The step before, the largest principal stress was
+        # 0.62 m along the floe (1.55 D); at the yield step it had moved to 0.3 m.
+        with open(os.path.join(a, "timeseries.csv"), "w") as f:
+            f.write("t_s,max_plastic_strain,ice_max_principal_stress_along_m\n"
+                    "0.85,0,0.5\n0.9,0,0.62\n0.95,0.01,0.3\n1.0,0.3,0.7\n")
         with open(os.path.join(runs, "case_a.legs"), "w") as f:
             f.write("100\n200\n")
-        # Floe from x = 3.2 m; yield first in the second snapshot, at 3.2 + 0.6 and 3.2 + 0.7 m
-        # with strains 0.1 and 0.3: weighted centre 0.675 m = 1.6875 D from the edge, t = 1 s.
+        # Floe from x = 3.2 m; yield first in the second snapshot, t = 1 s: at 3.2 + 0.6 m (0.1)
+        # and, 0.25 D further, at 3.2 + 0.7 m (0.3) and 3.2 + 0.72 m (0.1): two sites, 1.5 D and
+        # the weighted centre 0.705 m = 1.7625 D from the edge.
         # The largest tension before it is 20 kPa at 3.5 m (0.75 D) at t = 0.5 s; the larger
         # stresses at and after the yield do not count.
-        x = [3.2, 3.5, 3.8, 3.9, 4.7]
+        x = [3.2, 3.5, 3.8, 3.9, 3.92, 4.7]
         snap = os.path.join(a, "snapshots")
-        write_snapshot(os.path.join(snap, "ice_000000.h5"), 0.5, x, [0, 0.05, 0.09, 0, 0], [1e3, 2e4, -3e4, 5e3, 0])
-        write_snapshot(os.path.join(snap, "ice_000001.h5"), 1.0, x, [0, 0.05, 0.1, 0.3, 0], [0, 0, 4e4, 0, 0])
-        write_snapshot(os.path.join(snap, "ice_000002.h5"), 1.5, x, [0.9, 0.9, 0.9, 1.2, 0.9], [5e4] * 5)
+        write_snapshot(os.path.join(snap, "ice_000000.h5"), 0.5, x, [0, 0.05, 0.09, 0, 0, 0], [1e3, 2e4, -3e4, 5e3, 0, 0])
+        write_snapshot(os.path.join(snap, "ice_000001.h5"), 1.0, x, [0, 0.05, 0.1, 0.3, 0.1, 0], [0, 0, 4e4, 0, 0, 0])
+        write_snapshot(os.path.join(snap, "ice_000002.h5"), 1.5, x, [0.9, 0.9, 0.9, 1.2, 0.9, 0.9], [5e4] * 6)
         c = os.path.join(runs, "case_b_no_separation")
         os.makedirs(c)
         with open(os.path.join(c, "summary.json"), "w") as f:
@@ -80,9 +86,19 @@ class ValidationReport(SyntheticRuns):
         self.assertEqual(r[7], "8.5%")   # |1.7 - 1.5675| / 1.5675
         self.assertEqual(r[8], "39.62")  # 8 s / sqrt(0.4 / 9.81)
 
-    def test_first_yield_is_the_strain_weighted_centre_of_the_first_snapshot_past_0_1(self):
-        # 1.6875 D, 3.8% from 1.625; t = 1 s = 4.952 sqrt(D/g)
-        self.assertEqual(self.row("case_a")[9], "1.69 (4%) at 4.95")
+    def test_first_yield_is_where_the_stress_peaked_then_each_site_of_the_first_snapshot_past_0_1(self):
+        # First plastic strain: 1.55 D (4.6% short of 1.625) at 0.95 s = 4.704 sqrt(D/g).
+        # Past 0.1: 1.5 D, 7.7% short, and 1.7625 D, 8.5% past; t = 1 s = 4.952 sqrt(D/g).
+        self.assertEqual(self.row("case_a")[9], "1.55 (5%) at 4.7; past 0.1 at 4.95: 1.5 (8%), 1.76 (8%)")
+
+    def test_a_run_without_the_stress_columns_gives_the_sites_only(self):
+        with open(os.path.join(self.runs, "case_a", "timeseries.csv"), "w") as f:
+            f.write("t_s,max_plastic_strain\n0.9,0\n0.95,0.01\n")
+        out = os.path.join(self.runs, "old.md")
+        subprocess.run([sys.executable, REPORT, self.runs, "--out", out], check=True, capture_output=True)
+        with open(out) as f:
+            self.text = f.read()
+        self.assertEqual(self.row("case_a")[9], "past 0.1 at 4.95: 1.5 (8%), 1.76 (8%)")
 
     def test_peak_tension_before_the_yield(self):
         # 0.75 D is 54% short of 1.625; t = 0.5 s = 2.476 sqrt(D/g)
