@@ -67,7 +67,7 @@ reduced_sets() {  # run name -> the reduced profile's --set arguments
                      --set "fluid.probes=[4 D, 7.5 D]") ;;
     solitary_*) common+=(--set "run.t_end=25 sqrt(D/g)" --set "fluid.probes=[4 D, 7.5 D]") ;;
     focused_*) common+=(--set "fluid.wavemaker.x_focus=10 D" --set "fluid.wavemaker.t_focus=41 sqrt(D/g)"
-                        --set "run.t_end=51 sqrt(D/g)" --set "fluid.probes=[10 D]") ;;
+                        --set "run.t_end=51 sqrt(D/g)" --set "fluid.probes=[5 D, 10 D]") ;;
   esac
   printf '%s\n' "${common[@]}"
 }

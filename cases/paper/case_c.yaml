@@ -50,7 +50,7 @@ ice:
     dilatancy_ratio: 0.3333333333  # psi = phi / 3 (Section 5.1)
   floe:
     length: 3.75 D
-    thickness: 0.0643 D
+    thickness: 0.0643 D  # 5.14 dx: built 5 rows, -2.8% (floecoupler check)
     left_edge: 29 D       # chosen: as cases A and B
     bottom: 0.942773 D      # chosen: the Archimedes draft 0.89 th below the still water level
   separation: true          # Section 4.6

@@ -50,7 +50,7 @@ ice:
     dilatancy_ratio: 0.3333333333  # psi = phi / 3 (Section 5.1)
   floe:
     length: 1.9 D
-    thickness: 0.087 D
+    thickness: 0.087 D  # 6.96 dx: built 7 rows, +0.6%
     left_edge: 29 D       # chosen: as cases A and B
     bottom: 0.92257 D      # chosen: the Archimedes draft 0.89 th below the still water level
   separation: true          # Section 4.6

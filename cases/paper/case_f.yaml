@@ -50,7 +50,7 @@ ice:
     dilatancy_ratio: 0.3333333333  # psi = phi / 3 (Section 5.1)
   floe:
     length: 2.0 D
-    thickness: 0.0914 D
+    thickness: 0.0914 D  # 7.31 dx: built 7 rows, -4.3%, EI -12% (floecoupler check)
     left_edge: 29 D       # chosen: as cases A and B
     bottom: 0.918654 D      # chosen: the Archimedes draft 0.89 th below the still water level
   separation: true          # Section 4.6

@@ -48,7 +48,7 @@ ice:
     dilatancy_ratio: 0.3333333333  # psi = phi / 3 (Section 5.1)
   floe:
     length: 2.0 D
-    thickness: 0.1209 D
+    thickness: 0.1209 D  # 9.67 dx: built 10 rows, +3.4%, EI +10% (floecoupler check)
     left_edge: 29 D       # chosen: as cases A and B
     bottom: 0.892399 D      # chosen: the Archimedes draft 0.89 th below the still water level
   separation: true          # Section 4.6

@@ -40,7 +40,7 @@ fluid:
     start_time: 5 sqrt(D/g)
   sponge:                   # chosen: absorbs the far-end reflection (the paper's tank length is kept)
     length: 6 D
-  probes: [25 D]
+  probes: [20 D, 25 D]      # chosen: 20 D sees the group 3 D before the floe; 25 D is the focus, under the floe
 ice:
   model: elastoplastic
   material:

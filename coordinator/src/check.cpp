@@ -27,15 +27,17 @@ void print_beam_estimate(const Case& c, std::ostream& out) {
   const fluid::FluidConfig fc = fluid_service::config_from_case(root);
   if (fc.wavemaker.type != fluid::WavemakerType::regular) return;
   const ice::IceConfig ic = ice_service::config_from_case(root);
-  const ice::FloatingBeam beam{ic.material.youngs_modulus, ic.material.poisson_ratio, ic.floe.thickness,
-                               ic.floe.length, ic.material.density, fc.rho0, fc.gravity};
+  // The floe as built (whole particles), which is what the run bends.
+  const double th = ic.floe.built_thickness(ic.dx);
+  const ice::FloatingBeam beam{ic.material.youngs_modulus, ic.material.poisson_ratio, th,
+                               ic.floe.built_length(ic.dx), ic.material.density, fc.rho0, fc.gravity};
   const double omega = 2.0 * std::numbers::pi / fc.wavemaker.period;
   const ice::WaveBending b =
       ice::wave_bending(beam, 0.5 * fc.wavemaker.height, fluid::wavenumber(omega, fc.depth, fc.gravity), omega);
   const double sigma_f = ic.material.flexural_strength;
   // The outer particle rows sit at (1 - dx/th) of the fibre distance; they yield at sigma_f
   // scaled by strength_scale.
-  const double fibre_at_yield = ic.material.strength_scale / ice::flexural_strength_scale(ic.dx, ic.floe.thickness);
+  const double fibre_at_yield = ic.material.strength_scale / ice::flexural_strength_scale(ic.dx, th);
   const bool surface = ic.material.strength_scale < 1.0;
   char in_depths[32] = "";
   if (c.run.depth_m > 0.0) std::snprintf(in_depths, sizeof in_depths, " (%.2f D)", b.x_from_edge / c.run.depth_m);
@@ -45,7 +47,7 @@ void print_beam_estimate(const Case& c, std::ostream& out) {
                 "                beam in the incident wave); this floe yields at a fibre stress of %.2f sigma_f\n"
                 "                (%ld particle rows, flexural_strength_at: %s)\n",
                 1e-3 * b.surface_stress, b.surface_stress / sigma_f, b.x_from_edge, in_depths, fibre_at_yield,
-                std::lround(ic.floe.thickness / ic.dx), surface ? "surface" : "particles");
+                ic.floe.rows(ic.dx), surface ? "surface" : "particles");
   out << line;
 }
 
@@ -75,6 +77,11 @@ int check_case(const std::string& file, const std::vector<std::string>& override
     out << "case " << c.file << " (" << c.run.name << "), hash " << c.hash << "\n";
     out << "  schedule      " << schedule_name(c.run.schedule) << "\n";
     out << "  particles     fluid " << nf << ", ice " << ni << "\n";
+    if (ice) {
+      const ice::IceConfig ic = ice_service::config_from_case(config::Section::parse_text(c.text, c.file));
+      if (const std::string note = ice::floe_lattice_note(ic.floe, ic.dx); !note.empty())
+        out << "  floe lattice  " << note << "\n";
+    }
     if (ice) out << "  dt_I          " << s.ice.dt_bound() << " s (Eq. 14)\n";
     if (fluid) out << "  dt_f bound    " << s.fluid.dt_bound() << " s (Eq. 15, at t = 0)\n";
     if (const double ffb = frozen_force_bound(s, peers, c.run); ffb > 0.0)

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -28,6 +29,7 @@
 #include "floe/coordinator/peer.hpp"
 #include "floe/coordinator/progress.hpp"
 #include "floe/coordinator/schedule.hpp"
+#include "floe/fluid/wavemaker.hpp"
 #include "floe/fluid_service/handler.hpp"
 #include "floe/ice_service/handler.hpp"
 
@@ -117,9 +119,11 @@ class Run {
   std::vector<std::string> make_columns() const;
   void collect_diagnostic_names();
   void write_summary(const std::string& status, const std::string& error);
+  double heave_window_start() const;  // when the full-height regular wave reaches the floe's middle
   double heave_trough_to_peak() const;
   std::string where() const;
   void stop_services(const std::string& reason);
+  void note_floe_lattice() const;  // says on stderr when whole particles change the floe's size
 
   const RunOptions& opt_;
   Case case_;
@@ -338,11 +342,24 @@ std::string Run::where() const {
 
 // Y_m of Fig. 12 for a regular-wave case: over the periods after the wavemaker's ramp, up to
 // the first fracture.
-double Run::heave_trough_to_peak() const {
-  const fluid::FluidConfig fc = fluid_service::config_from_case(config::Section::parse_text(case_.text, case_.file));
+double Run::heave_window_start() const {
+  const config::Section root = config::Section::parse_text(case_.text, case_.file);
+  const fluid::FluidConfig fc = fluid_service::config_from_case(root);
   if (fc.wavemaker.type != fluid::WavemakerType::regular) return NAN;
-  const double period = fc.wavemaker.period;
-  const double start = fc.wavemaker.start_time + fc.wavemaker.ramp_periods * period;
+  const ice::IceConfig ic = ice_service::config_from_case(root);
+  // The full-height wave leaves the paddle (at x = 0) at the ramp's end and reaches the floe's
+  // middle at the linear group velocity; the periods before are still water or the ramp there.
+  const double x_mid = ic.floe.left_edge + 0.5 * ic.floe.built_length(ic.dx);
+  const double omega = 2.0 * std::numbers::pi / fc.wavemaker.period;
+  return fc.wavemaker.start_time + fc.wavemaker.ramp_periods * fc.wavemaker.period +
+         x_mid / fluid::group_velocity(omega, fc.depth, fc.gravity);
+}
+
+double Run::heave_trough_to_peak() const {
+  const double start = heave_window_start();
+  if (std::isnan(start)) return NAN;
+  const double period =
+      fluid_service::config_from_case(config::Section::parse_text(case_.text, case_.file)).wavemaker.period;
   double stop = state_.time_s;
   for (const auto& e : breakup_.events()) stop = std::min(stop, e.t_s);
   const auto& names = series_->columns();
@@ -407,6 +424,7 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   if (peers_.ice && peers_.fluid) {
     const double ym = heave_trough_to_peak();
     j.set("heave_trough_to_peak_m", Json::number(ym));
+    j.set("heave_averaged_from_s", Json::number(heave_window_start()));
     if (case_.run.depth_m > 0) j.set("heave_trough_to_peak_over_D", Json::number(ym / case_.run.depth_m));
   }
   Json solvers = Json::object();
@@ -434,6 +452,18 @@ void make_plots(const fs::path& out) {
               << " to see why\n";
 }
 
+void Run::note_floe_lattice() const {
+  if (!case_.has_ice) return;
+  std::string note;
+  try {
+    const ice::IceConfig ic = ice_service::config_from_case(config::Section::parse_text(case_.text, case_.file));
+    note = ice::floe_lattice_note(ic.floe, ic.dx);
+  } catch (const config::CaseError&) {
+    return;  // the ice solver reports its own section's errors; this is only a note
+  }
+  if (!note.empty()) std::cerr << "floecoupler: note: " << note << "\n";
+}
+
 void Run::stop_services(const std::string& reason) {
   if (bus_) bus_->shutdown(reason, std::chrono::milliseconds(2000));
   for (auto& c : children_) c.stop(2000);
@@ -455,6 +485,7 @@ int Run::execute() {
       resume_from(folder);
       collect_diagnostic_names();
     } else {
+      note_floe_lattice();
       initialise_state(state_, peers_);
       if (peers_.ice) breakup_.start(state_.ice, scalar(state_.ice.diagnostics(), "dx_m", 0.01));
       collect_diagnostic_names();

@@ -23,6 +23,11 @@ double wavenumber(double omega, double depth, double g) {
   return k;
 }
 
+double group_velocity(double omega, double depth, double g) {
+  const double k = wavenumber(omega, depth, g), kd2 = 2.0 * k * depth;
+  return 0.5 * omega / k * (1.0 + kd2 / std::sinh(kd2));
+}
+
 // Biesel: H / S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd)
 double biesel_ratio(double kd) {
   return 2.0 * (std::cosh(2.0 * kd) - 1.0) / (std::sinh(2.0 * kd) + 2.0 * kd);

@@ -38,7 +38,7 @@ IceSolver::IceSolver(IceConfig config)
 
 void IceSolver::build_particles() {
   const Floe& f = cfg_.floe;
-  const long nx = std::lround(f.length / dx_), ny = std::lround(f.thickness / dx_);
+  const long nx = f.columns(dx_), ny = f.rows(dx_);
   const std::size_t n = static_cast<std::size_t>(nx * ny);
   for (auto* v : {&x0_, &y0_, &x_, &y_, &vx_, &vy_, &rho_, &mass_, &volume_, &sxx_, &syy_, &sxy_,
                   &szz_, &eps_p_, &aix_, &aiy_, &ax_, &ay_, &fx_ext_, &fy_ext_, &fx_load_,

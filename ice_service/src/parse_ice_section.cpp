@@ -79,15 +79,15 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
   cfg.floe.thickness = floe.positive("thickness");
   cfg.floe.left_edge = floe.number("left_edge", 0.0);
   cfg.floe.bottom = floe.number("bottom", 0.0);
-  if (std::lround(cfg.floe.thickness / cfg.dx) < 2)
+  if (cfg.floe.rows(cfg.dx) < 2)
     floe.fail("thickness", "is " + num(cfg.floe.thickness) + " m, fewer than two particles of dx = " +
                                num(cfg.dx) + " m; expected thickness >= 2 dx");
-  if (std::lround(cfg.floe.length / cfg.dx) < 2)
+  if (cfg.floe.columns(cfg.dx) < 2)
     floe.fail("length", "is " + num(cfg.floe.length) + " m, fewer than two particles of dx = " +
                             num(cfg.dx) + " m; expected length >= 2 dx");
   if (ice.child("material").choice("flexural_strength_at", {"particles", "surface"}, "particles") ==
       "surface")
-    cfg.material.strength_scale = flexural_strength_scale(cfg.dx, cfg.floe.thickness);
+    cfg.material.strength_scale = flexural_strength_scale(cfg.dx, cfg.floe.built_thickness(cfg.dx));
 
   if (auto n = ice.optional_child("numerics")) {
     cfg.cfl = n->positive("cfl", cfg.cfl);

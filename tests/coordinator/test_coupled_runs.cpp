@@ -81,6 +81,27 @@ TEST(CoupledRun, ServicesAndInProcessGiveTheSameBits) {
   fs::remove_all(b);
 }
 
+// Y_m (Fig. 12) is averaged only once the full-height wave has reached the floe. Case A's 3-period
+// ramp ends at 5 + 3 x 5.94 sqrt(D/g), and the wave front then covers the 30.875 D to the floe's
+// middle at the linear group velocity 0.5656 sqrt(g D) (kD = 1.299): from 77.41 sqrt(D/g),
+// 15.632 s. (The reduced run of case A, docs/validation-notes.md, saw the full height at its
+// probe 7.5 D from the paddle at t ~ 31; this estimate gives 30.1.)
+TEST(CoupledRun, HeaveIsAveragedFromWhenTheFullWaveReachesTheFloe) {
+  const fs::path a = scratch("heave_window");
+  ASSERT_EQ(run("run " + std::string(FLOE_SOURCE_DIR) + "/cases/paper/case_a.yaml --out " + a.string() +
+                    " --set fluid.dx=0.01 --stop-after 2 --in-process --no-progress --no-plots",
+                a.string() + ".log"),
+            0)
+      << slurp(a.string() + ".log");
+  const std::string summary = slurp(a / "summary.json");
+  const auto at = summary.find("\"heave_averaged_from_s\": ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  EXPECT_NEAR(std::stod(summary.substr(at + 25)), 15.632, 1e-3);
+  // Two steps hold no full period of the wave at the floe: no Y_m, not a number from still water.
+  EXPECT_NE(summary.find("\"heave_trough_to_peak_m\": null"), std::string::npos) << summary;
+  fs::remove_all(a);
+}
+
 // A run stopped at step 30 and resumed gives the same bits at step 60 as an unbroken run.
 TEST(CoupledRun, StopAndResumeIsExact) {
   const fs::path a = scratch("unbroken"), b = scratch("resumed");

@@ -197,9 +197,23 @@ TEST(BeamTheory, CheckGivesCaseBsFloeItsFibreStressAndWhereItYields) {
   EXPECT_NE(out.find("beam theory   fibre stress 10.8 kPa = 0.87 sigma_f, 0.4 m (1.00 D) from the up-wave edge"),
             std::string::npos) << out;
   EXPECT_NE(out.find("yields at a fibre stress of 1.33 sigma_f"), std::string::npos) << out;
+  EXPECT_EQ(out.find("floe lattice"), std::string::npos) << out;  // 0.05 D is 4 dx exactly
   ASSERT_EQ(run("check " + paper + " --set ice.material.flexural_strength_at=surface", log), 0) << slurp(log);
   out = slurp(log);
   EXPECT_NE(out.find("yields at a fibre stress of 1.00 sigma_f"), std::string::npos) << out;
+  fs::remove(log);
+}
+
+// Case F's floe (th_i / L = 0.0457, Table 3) is 7.31 particles thick at the paper's dx: check says
+// it is built 7 rows thick, and bends that floe.
+TEST(BeamTheory, CheckSaysCaseFsFloeIsBuiltOfWholeRows) {
+  const fs::path log = fs::temp_directory_path() / ("floe_val_lattice_" + std::to_string(getpid()) + ".log");
+  ASSERT_EQ(run("check " + std::string(FLOE_SOURCE_DIR) + "/cases/paper/case_f.yaml", log), 0) << slurp(log);
+  const std::string out = slurp(log);
+  EXPECT_NE(out.find("floe lattice  the floe is built of whole particles of dx = 0.005 m, 160 x 7: 0.035 m thick "
+                     "(-4.3% of ice.floe.thickness 0.03656 m, bending stiffness -12.3%)"),
+            std::string::npos) << out;
+  EXPECT_NE(out.find("(7 particle rows, flexural_strength_at: particles)"), std::string::npos) << out;
   fs::remove(log);
 }
 

@@ -84,6 +84,18 @@ TEST(Wavemaker, DispersionAndBiesel) {
   EXPECT_EQ(piston.at(0.0).x, 0.0);
 }
 
+TEST(Wavemaker, GroupVelocityIsDomegaDk) {
+  const double g = 9.81, d = 0.4;
+  const auto omega_of = [&](double k) { return std::sqrt(g * k * std::tanh(k * d)); };
+  for (double T : {0.8, 1.2, 3.0}) {
+    const double w = 2.0 * std::numbers::pi / T, k = wavenumber(w, d, g), e = 1e-6 * k;
+    EXPECT_NEAR(group_velocity(w, d, g), (omega_of(k + e) - omega_of(k - e)) / (2 * e), 1e-7) << "T = " << T;
+  }
+  // Deep water: g / (2 omega); shallow: sqrt(g d).
+  EXPECT_NEAR(group_velocity(2.0 * std::numbers::pi / 0.3, d, g), g / (2.0 * 2.0 * std::numbers::pi / 0.3), 1e-9);
+  EXPECT_NEAR(group_velocity(2.0 * std::numbers::pi / 200.0, d, g) / std::sqrt(g * d), 1.0, 1e-4);
+}
+
 TEST(Wavemaker, GoringStroke) {
   const double g = 9.81, d = 0.4, h = 0.08;
   SolitaryWavePiston s(h, d, g);

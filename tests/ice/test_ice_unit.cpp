@@ -497,6 +497,37 @@ TEST(IceUnit, SurfaceFlexuralStrengthScalesTheYieldByTheOuterRowsFibreDistance) 
   EXPECT_NE(bad.find("surface"), std::string::npos) << bad;
 }
 
+// The floe is built of whole particles: a thickness of 7.32 dx becomes 7 rows, 4.4% thinner and
+// 12.5% less stiff in bending, and the user is told; the strength scale and the particle count
+// follow the floe as built.
+TEST(IceUnit, FloeLatticeRoundsToWholeParticlesAndSaysSo) {
+  Floe f;
+  f.length = 1.0;
+  f.thickness = 0.0366;
+  EXPECT_EQ(f.columns(0.005), 200);
+  EXPECT_EQ(f.rows(0.005), 7);
+  EXPECT_NEAR(f.built_thickness(0.005), 0.035, 1e-15);
+  const std::string note = floe_lattice_note(f, 0.005);
+  EXPECT_EQ(note, "the floe is built of whole particles of dx = 0.005 m, 200 x 7: 0.035 m thick (-4.4% of "
+                  "ice.floe.thickness 0.0366 m, bending stiffness -12.5%)");
+  f.length = 1.0033;  // 200.66 dx: 201 columns, +0.2%, within the note's 0.5%
+  EXPECT_EQ(floe_lattice_note(f, 0.005).find("long"), std::string::npos);
+  f.length = 0.0234;  // 4.68 dx: 5 columns, +6.8%
+  EXPECT_NE(floe_lattice_note(f, 0.005).find("0.025 m long (+6.8% of ice.floe.length 0.0234 m) and 0.035 m thick"),
+            std::string::npos) << floe_lattice_note(f, 0.005);
+  f.length = 1.0;
+  f.thickness = 0.035;
+  EXPECT_EQ(floe_lattice_note(f, 0.005), "");
+
+  const auto root = config::Section::parse_text(
+      "ice:\n  dx: 0.005\n  floe: {length: 1.0, thickness: 0.0366}\n  material:\n    youngs_modulus: 1.0e9\n"
+      "    flexural_strength: 5.0e5\n    flexural_strength_at: surface\n", "case.yaml");
+  const IceConfig c = parse_ice_section(root.child("ice"));
+  root.finish();
+  EXPECT_NEAR(c.material.strength_scale, 6.0 / 7.0, 1e-12);  // the outer of 7 rows
+  EXPECT_EQ(IceSolver(c).size(), 1400u);
+}
+
 // A floe far stiffer and shorter than the wave heaves and pitches with it, and bends under what
 // is left of the wave's pressure, rho_w g a (1 - k^2 x^2 / 2) less its mean: at a crest the
 // moment at mid-length is rho_w g a k^2 L^4 / 384.

@@ -15,6 +15,8 @@ struct PistonState {
 // Linear wave theory helpers (validation/README.md).
 // Wavenumber k of omega^2 = g k tanh(k d), by Newton.
 double wavenumber(double omega, double depth, double g);
+// Linear group velocity c_g = (omega / 2k) (1 + 2kd / sinh 2kd).
+double group_velocity(double omega, double depth, double g);
 // Biesel piston transfer function H / S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd).
 double biesel_ratio(double kd);
 // Breaking limit of a regular wave: H/L <= 0.142 tanh(kd) and H/d <= 0.78.

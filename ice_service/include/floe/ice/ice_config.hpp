@@ -1,6 +1,7 @@
 #pragma once
 // Configuration of the ice solver: what the `ice:` section of a case file says
 // (docs/ice-model.md lists every key with its unit and default).
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
@@ -55,10 +56,21 @@ struct InitialVelocity {
 };
 
 struct Floe {
-  double length = 0.0, thickness = 0.0;
+  double length = 0.0, thickness = 0.0;  // as the case gives them [m]
   double left_edge = 0.0;  // x of the floe's left edge [m]
   double bottom = 0.0;     // y of its bottom (the draft below the still water level if negative)
+
+  // The particle lattice is whole particles of spacing dx along and across the floe, so the
+  // floe that is built is columns x rows dx, which can differ from the case's size.
+  long columns(double dx) const { return std::lround(length / dx); }
+  long rows(double dx) const { return std::lround(thickness / dx); }
+  double built_length(double dx) const { return static_cast<double>(columns(dx)) * dx; }
+  double built_thickness(double dx) const { return static_cast<double>(rows(dx)) * dx; }
 };
+
+// What the lattice changed, for the user: "" when the built floe is within 0.5% of the case's
+// length and thickness, else one line naming both sizes and the change of bending stiffness.
+std::string floe_lattice_note(const Floe& floe, double dx);
 
 struct IceConfig {
   IceModel model = IceModel::elastoplastic;
