@@ -4,9 +4,12 @@
   /usr/bin/python3 tools/plot_run.py OUT_DIR [--snapshots K]
 
 - snapshot_NNNNNN.png: particles coloured by pressure (fluid) and accumulated plastic
-  strain (ice), as in the paper's Figs. 8-11 and 17, for K snapshots spread over the run;
-- wave_elevation.png: free-surface elevation at the wave probes;
-- heave.png: heave of the floe's middle; pieces.png: number of ice pieces over time.
+  strain (ice), as in the paper's Figs. 8-11 and 17, for K snapshots spread over the run: the
+  whole tank and, with a floe, a second panel on the floe and a floe length either side of it
+  (a 60 D tank is a thin strip at equal aspect);
+- wave_elevation.png: free-surface elevation at the wave probes, each named by its x;
+- heave.png: heave of the floe's middle; pieces.png: pieces across the floe and fragments
+  (chips included) over time.
 Uses Debian's python3-h5py and python3-matplotlib (run with /usr/bin/python3).
 """
 import argparse
@@ -42,6 +45,54 @@ def case_name(out):
         return os.path.basename(out.rstrip("/"))
 
 
+def probe_labels(out):
+    """fluid_eta_K_m -> "probe K at x = ..." from the run's own case.yaml (x as the case gives it,
+    "10 D" or metres); the column name when the case cannot be read."""
+    try:
+        import yaml
+        with open(os.path.join(out, "case.yaml")) as f:
+            probes = ((yaml.safe_load(f) or {}).get("fluid") or {}).get("probes") or []
+    except (OSError, ImportError, ValueError, AttributeError):
+        probes = []
+    labels = {}
+    for k, x in enumerate(probes):
+        text = str(x).strip()
+        labels[f"fluid_eta_{k}_m"] = f"probe {k} at x = {text if text.endswith('D') else text + ' m'}"
+    return labels
+
+
+def floe_window(x, y):
+    """x and y limits of the zoom: the floe with a quarter of its length either side, and 0.15
+    of its length (at least four of its thicknesses) above and below it, for the water on and
+    under it."""
+    x0, x1, y0, y1 = float(x.min()), float(x.max()), float(y.min()), float(y.max())
+    length = max(x1 - x0, 1e-9)
+    pad_y = max(0.15 * length, 4.0 * (y1 - y0))
+    return (x0 - 0.25 * length, x1 + 0.25 * length), (y0 - pad_y, y1 + pad_y)
+
+
+def scatter_particles(ax, fluid, ice, size):
+    """Draws the fluid coloured by pressure and the ice by plastic strain; returns the two
+    mappables (None where absent)."""
+    fs = ics = None
+    if fluid is not None:
+        fs = ax.scatter(fluid["x"], fluid["y"], c=fluid["p"] / 1e3, s=size, cmap="Blues", linewidths=0)
+    if ice is not None:
+        top = max(0.1, float(ice["plastic_strain"].max()))
+        # vmin below zero keeps undamaged ice visibly red against the blue water.
+        ics = ax.scatter(ice["x"], ice["y"], c=ice["plastic_strain"], s=1.5 * size, cmap="Reds",
+                         vmin=-0.3 * top, vmax=top, linewidths=0)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    return fs, ics
+
+
+def read_snapshot(path, keys):
+    with h5py.File(path, "r") as f:
+        return float(f.attrs["time"]), {k: f[k][:] for k in keys}
+
+
 def plot_snapshots(out, name, count):
     fluid = sorted(glob.glob(os.path.join(out, "snapshots", "fluid_*.h5")))
     ice = sorted(glob.glob(os.path.join(out, "snapshots", "ice_*.h5")))
@@ -51,25 +102,12 @@ def plot_snapshots(out, name, count):
     picks = sorted({round(k * (n - 1) / max(1, count - 1)) for k in range(count)})
     written = []
     for k in picks:
-        fig, ax = plt.subplots(figsize=(10, 4))
-        time = None
+        time, fl, ic = None, None, None
         if k < len(fluid):
-            with h5py.File(fluid[k], "r") as f:
-                time = float(f.attrs["time"])
-                sc = ax.scatter(f["x"][:], f["y"][:], c=f["p"][:] / 1e3, s=2, cmap="Blues", linewidths=0)
-                fig.colorbar(sc, ax=ax, label="fluid pressure p [kPa]")
+            time, fl = read_snapshot(fluid[k], ("x", "y", "p"))
         if k < len(ice):
-            with h5py.File(ice[k], "r") as f:
-                time = float(f.attrs["time"])
-                top = max(0.1, float(f["plastic_strain"][:].max()))
-                # vmin below zero keeps undamaged ice visibly red against the blue water.
-                sc = ax.scatter(f["x"][:], f["y"][:], c=f["plastic_strain"][:], s=3, cmap="Reds",
-                                vmin=-0.3 * top, vmax=top, linewidths=0)
-                fig.colorbar(sc, ax=ax, label="accumulated plastic strain [-]")
-        ax.set_aspect("equal")
-        ax.set_xlabel("x [m]")
-        ax.set_ylabel("y [m]")
-        ax.set_title(f"{name}: particles at t = {time:.3f} s")
+            time, ic = read_snapshot(ice[k], ("x", "y", "plastic_strain"))
+        fig = snapshot_figure(name, time, fl, ic)
         path = os.path.join(out, "plots", f"snapshot_{k:06d}.png")
         fig.savefig(path, dpi=120, bbox_inches="tight")
         plt.close(fig)
@@ -77,13 +115,41 @@ def plot_snapshots(out, name, count):
     return written
 
 
-def plot_series(out, name, ts, columns, ylabel, title, filename):
+def snapshot_figure(name, time, fl, ic):
+    """The particles at one time: the whole tank, and with a floe (ic) a second panel on it."""
+    if ic is None:
+        fig, ax = plt.subplots(figsize=(10, 4))
+        axes = [ax]
+    else:
+        # Panel heights in proportion to what they show at equal aspect.
+        (xa, xb), (ya, yb) = floe_window(ic["x"], ic["y"])
+        xs = [v for d in (fl, ic) if d is not None for v in (d["x"].min(), d["x"].max())]
+        ys = [v for d in (fl, ic) if d is not None for v in (d["y"].min(), d["y"].max())]
+        tank = max(0.04, (max(ys) - min(ys)) / max(max(xs) - min(xs), 1e-9))
+        zoom = (yb - ya) / (xb - xa)
+        fig, axes = plt.subplots(2, 1, figsize=(10, 10 * (tank + zoom) + 3.5),
+                                 gridspec_kw={"height_ratios": [tank, zoom]})
+    fs, ics = scatter_particles(axes[0], fl, ic, 2)
+    axes[0].set_title(f"{name}: particles at t = {time:.3f} s")
+    if ic is not None:
+        scatter_particles(axes[1], fl, ic, 12)
+        axes[1].set_xlim(xa, xb)
+        axes[1].set_ylim(ya, yb)
+        axes[1].set_title(f"{name}: the floe at t = {time:.3f} s")
+    for mappable, label in ((fs, "fluid pressure p [kPa]"), (ics, "accumulated plastic strain [-]")):
+        if mappable is not None:
+            fig.colorbar(mappable, ax=axes[-1], label=label, orientation="horizontal", fraction=0.05, pad=0.12,
+                         aspect=40)
+    return fig
+
+
+def plot_series(out, name, ts, columns, ylabel, title, filename, labels=None):
     cols = [c for c in columns if c in ts]
     if not cols or "t_s" not in ts:
         return None
     fig, ax = plt.subplots(figsize=(8, 3.5))
     for c in cols:
-        ax.plot(ts["t_s"], ts[c], label=c, lw=1)
+        ax.plot(ts["t_s"], ts[c], label=(labels or {}).get(c, c), lw=1)
     ax.set_xlabel("t [s]")
     ax.set_ylabel(ylabel)
     ax.set_title(f"{name}: {title}")
@@ -109,9 +175,10 @@ def main():
     ts = read_timeseries(a.out)
     written = plot_snapshots(a.out, name, a.snapshots)
     probes = sorted(c for c in ts if c.startswith("fluid_eta_"))
-    for args in [(probes, "elevation eta [m]", "wave elevation at the probes", "wave_elevation.png"),
+    pieces = {"pieces": "pieces across the floe", "fragments": "fragments (chips included)"}
+    for args in [(probes, "elevation eta [m]", "wave elevation at the probes", "wave_elevation.png", probe_labels(a.out)),
                  (["heave_m"], "heave [m]", "heave of the floe's middle", "heave.png"),
-                 (["pieces"], "pieces [-]", "number of ice pieces", "pieces.png")]:
+                 (["pieces", "fragments"], "count [-]", "number of ice pieces", "pieces.png", pieces)]:
         path = plot_series(a.out, name, ts, *args)
         if path:
             written.append(path)

@@ -60,18 +60,16 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
       sp.b0 = std::max(sp.b0, x0->second);
     }
   }
-  pieces_.clear();
   std::vector<Span> spans;
   for (auto& [id, sp] : by_piece) {
-    pieces_.push_back(sp.now);
     if (!sp.initial_known) {
       sp.a0 = sp.now.x_min;
       sp.b0 = sp.now.x_max;
     }
+    sp.now.along_min = sp.a0 - edge_x_;
+    sp.now.along_max = sp.b0 - edge_x_;
     spans.push_back(sp);
   }
-  std::sort(pieces_.begin(), pieces_.end(),
-            [](const PieceExtent& a, const PieceExtent& c) { return a.x_min < c.x_min; });
   // Cracks are found in the floe as it lay at t = 0 (the current positions when that is not
   // known): pieces ordered by where they started; a piece whose range lies inside another's (a
   // particle crushed off a corner, a chip off a face) is no crack across the floe. Between
@@ -81,8 +79,15 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
     return a.a0 != c.a0 ? a.a0 < c.a0 : a.b0 != c.b0 ? a.b0 > c.b0 : a.now.piece < c.now.piece;
   });
   std::vector<Span> across;
-  for (const auto& sp : spans)
-    if (across.empty() || sp.b0 > across.back().b0) across.push_back(sp);
+  for (auto& sp : spans)
+    if (across.empty() || sp.b0 > across.back().b0) {
+      sp.now.across = true;
+      across.push_back(sp);
+    }
+  pieces_.clear();
+  for (const auto& sp : spans) pieces_.push_back(sp.now);
+  std::sort(pieces_.begin(), pieces_.end(),
+            [](const PieceExtent& a, const PieceExtent& c) { return a.x_min < c.x_min; });
   for (std::size_t k = 1; k < across.size(); ++k) {
     const Span &left = across[k - 1], &right = across[k];
     const double along = 0.5 * (left.b0 + right.a0) - edge_x_;
@@ -95,6 +100,10 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
     }
   }
   return added;
+}
+
+std::size_t BreakupTracker::pieces_across() const {
+  return static_cast<std::size_t>(std::count_if(pieces_.begin(), pieces_.end(), [](const PieceExtent& p) { return p.across; }));
 }
 
 double BreakupTracker::fracture_length_m() const {

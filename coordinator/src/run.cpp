@@ -227,7 +227,10 @@ std::vector<std::string> Run::make_columns() const {
                                 "fluid_bound_s", "ice_bound_s", "frozen_force_bound_s"};
   if (case_.run.depth_m > 0) c.insert(c.begin() + 1, "t_nd");
   if (peers_.ice) {
-    for (const char* k : {"pieces", "broken_bonds", "max_plastic_strain", "heave_m", "fracture_events"}) c.push_back(k);
+    // pieces: across the floe (BreakupTracker::pieces_across); fragments: every connected part,
+    // chips crushed off a corner or a face included.
+    for (const char* k : {"pieces", "broken_bonds", "max_plastic_strain", "heave_m", "fracture_events", "fragments"})
+      c.push_back(k);
     if (peers_.fluid) {
       c.push_back("force_x_N");
       c.push_back("force_y_N");
@@ -245,11 +248,12 @@ void Run::record_row() {
                              frozen_force_bound(state_, peers_, case_.run)};
   if (case_.run.depth_m > 0) row.insert(row.begin() + 1, state_.time_s * std::sqrt(9.81 / case_.run.depth_m));
   if (peers_.ice) {
-    row.push_back(state_.ice.pieces());
+    row.push_back(static_cast<double>(breakup_.pieces_across()));
     row.push_back(static_cast<double>(state_.ice.broken_bonds()));
     row.push_back(state_.ice.max_plastic_strain());
     row.push_back(breakup_.heave_m(state_.ice));
     row.push_back(static_cast<double>(breakup_.events().size()));
+    row.push_back(state_.ice.pieces());
     if (peers_.fluid) {
       double fx = 0, fy = 0;
       for (double v : state_.fluid.forces_on_ice().fx()) fx += v;
@@ -408,7 +412,8 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   j.set("bus_seconds", Json::number(bus_seconds));
   j.set("loop_seconds", Json::number(loop_seconds_));
   j.set("step_seconds", Json::object().set("fluid", Json::number(fluid_step)).set("ice", Json::number(ice_step)));
-  j.set("pieces", Json::integer(peers_.ice ? state_.ice.pieces() : 0));
+  j.set("pieces", Json::integer(peers_.ice ? static_cast<long>(breakup_.pieces_across()) : 0));
+  j.set("fragments", Json::integer(peers_.ice ? state_.ice.pieces() : 0));
   Json events = Json::array();
   for (const auto& e : breakup_.events())
     events.push(Json::object().set("t_s", Json::number(e.t_s)).set("x_m", Json::number(e.x_m)).set("along_m", Json::number(e.along_m)));
@@ -418,7 +423,8 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   j.set("fracture_length_over_D",
         fl >= 0 && case_.run.depth_m > 0 ? Json::number(fl / case_.run.depth_m) : Json::number(NAN));
   Json lengths = Json::array();
-  for (const auto& p : breakup_.pieces()) lengths.push(Json::number(p.x_max - p.x_min));
+  for (const auto& p : breakup_.pieces())
+    if (p.across) lengths.push(Json::number(breakup_.length_along(p)));
   j.set("piece_lengths_m", std::move(lengths));
   j.set("max_plastic_strain", Json::number(peers_.ice ? state_.ice.max_plastic_strain() : 0.0));
   if (peers_.ice && peers_.fluid) {
@@ -511,7 +517,7 @@ int Run::execute() {
       if (case_.run.checkpoint_every > 0 && state_.macro_step % static_cast<std::uint64_t>(case_.run.checkpoint_every) == 0)
         checkpoint();
       progress.update({state_.time_s, case_.run.t_end_s, state_.macro_step, state_.n, state_.fluid.particles(),
-                       static_cast<std::uint64_t>(state_.ice.ice().id_size()), state_.ice.pieces()});
+                       static_cast<std::uint64_t>(state_.ice.ice().id_size()), static_cast<std::uint32_t>(breakup_.pieces_across())});
       // A breakup study needs the run only until shortly after the floe broke (Section 5.1.1).
       if (case_.run.stop_after_fracture_s > 0 && !breakup_.events().empty() &&
           state_.time_s >= breakup_.events().front().t_s + case_.run.stop_after_fracture_s) {
@@ -553,6 +559,7 @@ int Run::execute() {
     stop_services("coordinator stopping after a failure");
     std::cerr << "floecoupler: " << msg << "\n";
     std::cerr << "floecoupler: outputs kept in " << fs::absolute(out_).string() << "\n";
+    if (opt_.plots && state_.macro_step > 0) make_plots(out_);  // what led up to the failure
     return failure->code;
   }
   if (interrupted_by) {
@@ -572,7 +579,9 @@ int Run::execute() {
               << state_.time_s << " s in " << state_.macro_step << " macro steps, " << seconds_since(start_)
               << " s wall" << (ended_after_fracture_ ? " (ended by run.stop_after_fracture)" : "") << "\n";
     if (peers_.ice) {
-      std::cout << "  pieces: " << state_.ice.pieces();
+      std::cout << "  pieces: " << breakup_.pieces_across();
+      if (const long chips = static_cast<long>(state_.ice.pieces()) - static_cast<long>(breakup_.pieces_across()); chips > 0)
+        std::cout << " (and " << chips << " chip" << (chips > 1 ? "s" : "") << ")";
       const double fl = breakup_.fracture_length_m();
       if (fl >= 0) {
         std::cout << ", fracture length " << fl << " m";

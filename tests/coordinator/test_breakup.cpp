@@ -84,7 +84,8 @@ TEST(Breakup, ParticlesCrushedOffACornerAreNoCrack) {
   chipped.mutable_ice()->set_x(100, 0.02);  // and it moved a little along the floe
   chipped.set_piece_of(199, 199);  // the top particle at the down-wave end
   EXPECT_TRUE(t.update(chipped, 1.0).empty());
-  EXPECT_EQ(t.pieces().size(), 3u);
+  EXPECT_EQ(t.pieces().size(), 3u);  // fragments
+  EXPECT_EQ(t.pieces_across(), 1u);  // one floe, two chips
   EXPECT_LT(t.fracture_length_m(), 0.0);
   // A real crack later is found, at its place along the floe.
   for (int k = 0; k < 200; ++k)
@@ -92,6 +93,22 @@ TEST(Breakup, ParticlesCrushedOffACornerAreNoCrack) {
   const auto added = t.update(chipped, 2.0);
   ASSERT_EQ(added.size(), 1u);
   EXPECT_NEAR(added[0].along_m, 0.60, 1e-12);
+  EXPECT_EQ(t.pieces_across(), 2u);
+  // The two pieces are 0.6 and 0.4 m long along the floe, however they lie now: tilt the
+  // down-wave one by 60 degrees about its left end.
+  for (int k = 0; k < 200; ++k)
+    if (k % 100 >= 60 && k != 199) {
+      const double d = chipped.ice().x(k) - 0.605;
+      chipped.mutable_ice()->set_x(k, 0.605 + 0.5 * d);
+      chipped.mutable_ice()->set_y(k, chipped.ice().y(k) + 0.866 * d);
+    }
+  t.update(chipped, 2.5);
+  std::vector<double> lengths;
+  for (const auto& p : t.pieces())
+    if (p.across) lengths.push_back(t.length_along(p));
+  ASSERT_EQ(lengths.size(), 2u);
+  EXPECT_NEAR(lengths[0], 0.60, 1e-12);
+  EXPECT_NEAR(lengths[1], 0.40, 1e-12);
 }
 
 // The pieces swapped places in the tank (the up-wave one drifted past the other): the crack is

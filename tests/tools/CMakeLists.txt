@@ -5,3 +5,6 @@ set_tests_properties(tools.ValidationReport PROPERTIES LABELS unit TIMEOUT 60)
 add_test(NAME tools.YieldEvents
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_yield_events.py)
 set_tests_properties(tools.YieldEvents PROPERTIES LABELS unit TIMEOUT 60)
+add_test(NAME tools.PlotRun
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_run.py)
+set_tests_properties(tools.PlotRun PROPERTIES LABELS unit TIMEOUT 120)

@@ -14,8 +14,12 @@ namespace floe::coordinator {
 
 struct PieceExtent {
   std::int64_t piece = 0;
-  double x_min = 0.0, x_max = 0.0;
+  double x_min = 0.0, x_max = 0.0;          // where its particles are now (tank x)
+  double along_min = 0.0, along_max = 0.0;  // where they were at t = 0, from the up-wave edge
   std::size_t particles = 0;
+  // A piece across the floe: one whose range at t = 0 is not inside another's. A particle
+  // crushed off a corner or a chip off a face is a fragment, not a piece.
+  bool across = false;
 };
 
 struct FractureEvent {
@@ -32,7 +36,11 @@ class BreakupTracker {
   // Updates pieces; returns the fracture events this reply adds.
   std::vector<FractureEvent> update(const floe::v1::IceStepReply& ice, double t_s);
 
-  const std::vector<PieceExtent>& pieces() const { return pieces_; }
+  const std::vector<PieceExtent>& pieces() const { return pieces_; }  // every fragment, by x_min
+  std::size_t pieces_across() const;  // the floe's pieces (Fig. 22's N_f), chips left out
+  // A piece's length along the floe as it lay at t = 0: its particles' span plus one spacing
+  // (each outer particle holds half a spacing beyond its centre), so a tilted piece keeps it.
+  double length_along(const PieceExtent& p) const { return p.along_max - p.along_min + dx(); }
   const std::vector<FractureEvent>& events() const { return events_; }
   // along_m of the first break; negative when unbroken.
   double fracture_length_m() const;
@@ -49,6 +57,7 @@ class BreakupTracker {
   std::int64_t middle_id() const { return middle_id_; }
   double middle_y0() const { return middle_y0_; }
   double merge_distance() const { return merge_; }
+  double dx() const { return 0.5 * merge_; }  // start() sets the merge distance to two spacings
 
  private:
   bool started_ = false;
