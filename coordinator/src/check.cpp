@@ -102,8 +102,10 @@ int check_case(const std::string& file, const std::vector<std::string>& override
     out << "  t_end         " << c.run.t_end_s << " s";
     if (c.run.depth_m > 0) out << " (" << c.run.t_end_s * std::sqrt(9.81 / c.run.depth_m) << " sqrt(D/g))";
     out << "\n  macro steps   about " << std::ceil(steps) << " (the fluid bound changes with the flow)\n";
-    // Cost model: particle-steps at rates measured by bench_fluid / bench_ice on 2 cores.
-    const double fluid_rate = 3.0e6, ice_rate = 3.0e6;
+    // Cost model: particle-steps per second on this project's 2-core VM, measured in the reduced
+    // paper runs at D/80 (133,200 fluid particles: 69 ms per macro step in-process, the run alone
+    // on the machine; 1,200 ice particles: 3.1e6 particle sub-steps per second; docs/validation-notes.md).
+    const double fluid_rate = 1.9e6, ice_rate = 3.0e6;
     const double cost = steps * (static_cast<double>(nf) / fluid_rate + choice.n * static_cast<double>(ni) / ice_rate);
     out << "  estimated     " << cost << " s of compute on 2 cores (set-up took " << setup_s << " s)\n";
   } catch (const config::CaseError& e) {

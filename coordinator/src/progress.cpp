@@ -5,6 +5,11 @@
 
 namespace floe::coordinator {
 
+double remaining_seconds(double elapsed, double t_start, double t_now, double t_end) {
+  const double done = t_now - t_start;
+  return done > 0.0 && elapsed > 0.0 && t_end > t_now ? elapsed * (t_end - t_now) / done : 0.0;
+}
+
 Progress::Progress(bool enabled) : enabled_(enabled), tty_(isatty(STDERR_FILENO) != 0) {
   start_ = last_ = std::chrono::steady_clock::now();
 }
@@ -16,6 +21,7 @@ void Progress::update(const ProgressSample& s) {
     first_ = false;
     start_ = now;
     start_step_ = s.macro_step;
+    start_t_ = s.t_s;
   }
   const double since_last = std::chrono::duration<double>(now - last_).count();
   if (since_last < (tty_ ? 0.2 : 5.0) && s.t_s < s.t_end_s) return;
@@ -23,7 +29,7 @@ void Progress::update(const ProgressSample& s) {
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double frac = s.t_end_s > 0 ? std::min(1.0, s.t_s / s.t_end_s) : 1.0;
   const double steps_per_s = elapsed > 0 ? static_cast<double>(s.macro_step - start_step_) / elapsed : 0.0;
-  const double eta = frac > 0 && elapsed > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
+  const double eta = remaining_seconds(elapsed, start_t_, s.t_s, s.t_end_s);
   char line[256];
   std::snprintf(line, sizeof line, "t %.4g/%.4g s  step %llu  n %u  fluid %llu  ice %llu  pieces %u  %.1f steps/s  ETA %.0f s",
                 s.t_s, s.t_end_s, static_cast<unsigned long long>(s.macro_step), s.n,

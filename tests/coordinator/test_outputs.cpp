@@ -9,6 +9,7 @@
 
 #include "floe/coordinator/checkpoint_state.hpp"
 #include "floe/coordinator/outputs.hpp"
+#include "floe/coordinator/progress.hpp"
 
 using namespace floe::coordinator;
 
@@ -87,4 +88,14 @@ TEST(CoordinatorCheckpoint, VersionOneStillLoads) {
   EXPECT_EQ(r.edge_x, 3.0);
   EXPECT_EQ(r.rows, c.rows);
   std::filesystem::remove(file);
+}
+
+// The progress line's ETA is at the rate of this leg: a run resumed at t = 60 of 100 s that took
+// 10 s of wall time to reach t = 70 has 30 s of wall time left, not 10 x 30 / 70.
+TEST(Progress, RemainingTimeIsAtThisLegsRate) {
+  using floe::coordinator::remaining_seconds;
+  EXPECT_DOUBLE_EQ(remaining_seconds(10.0, 60.0, 70.0, 100.0), 30.0);
+  EXPECT_DOUBLE_EQ(remaining_seconds(10.0, 0.0, 25.0, 100.0), 30.0);
+  EXPECT_EQ(remaining_seconds(0.0, 60.0, 60.0, 100.0), 0.0);  // no progress yet
+  EXPECT_EQ(remaining_seconds(5.0, 0.0, 100.0, 100.0), 0.0);  // done
 }

@@ -15,6 +15,10 @@ struct ProgressSample {
   std::uint32_t pieces = 0;
 };
 
+// Wall seconds left at the rate so far: `elapsed` wall seconds took the run from t_start to
+// t_now (a resumed run starts at its checkpoint's time, not 0); 0 before any progress.
+double remaining_seconds(double elapsed, double t_start, double t_now, double t_end);
+
 class Progress {
  public:
   explicit Progress(bool enabled);
@@ -25,6 +29,7 @@ class Progress {
   bool enabled_, tty_;
   std::chrono::steady_clock::time_point start_, last_;
   std::uint64_t start_step_ = 0;
+  double start_t_ = 0.0;
   bool first_ = true;
   bool drawn_ = false;
 };
