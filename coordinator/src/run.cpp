@@ -144,7 +144,7 @@ class Run {
   std::vector<std::string> fluid_diag_, ice_diag_;
   std::uint32_t next_snapshot_ = 0;
   std::uint64_t last_snapshot_step_ = UINT64_MAX;
-  bool ended_after_fracture_ = false;
+  std::string ended_by_;  // the run.stop_* key that ended the run before t_end, if one did
   double next_output_s_ = 0.0;
   std::string last_checkpoint_ = "none";
   double handler_seconds_ = 0.0;  // snapshots and checkpoints: the services' work, not messaging
@@ -388,7 +388,7 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   j.set("schedule", Json::string(schedule_name(case_.run.schedule)));
   j.set("mode", Json::string(opt_.in_process ? "in-process" : "services"));
   j.set("t_end_s", Json::number(state_.time_s));
-  if (ended_after_fracture_) j.set("ended", Json::string("run.stop_after_fracture after the first fracture"));
+  if (!ended_by_.empty()) j.set("ended", Json::string(ended_by_));
   if (case_.run.depth_m > 0) {
     j.set("depth_m", Json::number(case_.run.depth_m));
     j.set("t_end_nd", Json::number(state_.time_s * std::sqrt(9.81 / case_.run.depth_m)));
@@ -521,7 +521,13 @@ int Run::execute() {
       // A breakup study needs the run only until shortly after the floe broke (Section 5.1.1).
       if (case_.run.stop_after_fracture_s > 0 && !breakup_.events().empty() &&
           state_.time_s >= breakup_.events().front().t_s + case_.run.stop_after_fracture_s) {
-        ended_after_fracture_ = true;
+        ended_by_ = "run.stop_after_fracture after the first fracture";
+        break;
+      }
+      // A sweep for the smallest breaking height needs only to know that the floe yielded.
+      if (case_.run.stop_at_plastic_strain > 0 && peers_.ice &&
+          state_.ice.max_plastic_strain() >= case_.run.stop_at_plastic_strain) {
+        ended_by_ = "run.stop_at_plastic_strain when the floe's largest plastic strain reached it";
         break;
       }
       const bool step_limit =
@@ -577,7 +583,8 @@ int Run::execute() {
   if (!opt_.quiet_summary) {
     std::cout << "floecoupler: " << (stopped_early ? "stopped" : "completed") << " " << case_.run.name << ": t = "
               << state_.time_s << " s in " << state_.macro_step << " macro steps, " << seconds_since(start_)
-              << " s wall" << (ended_after_fracture_ ? " (ended by run.stop_after_fracture)" : "") << "\n";
+              << " s wall" << (ended_by_.empty() ? "" : " (ended by " + ended_by_.substr(0, ended_by_.find(' ')) + ")")
+              << "\n";
     if (peers_.ice) {
       std::cout << "  pieces: " << breakup_.pieces_across();
       if (const long chips = static_cast<long>(state_.ice.pieces()) - static_cast<long>(breakup_.pieces_across()); chips > 0)

@@ -11,6 +11,7 @@
 #include "floe/coordinator/case_file.hpp"
 #include "floe/coordinator/outputs.hpp"
 #include "floe/coordinator/run.hpp"
+#include "floe/fluid_service/handler.hpp"
 #include "floe/ice_service/handler.hpp"
 
 namespace floe::coordinator {
@@ -27,14 +28,24 @@ int sweep_usage(const std::string& what) {
   return exit_bad_input;
 }
 
-double summary_number(const fs::path& file, const std::string& key) {
+std::string slurp_file(const fs::path& file) {
   std::ifstream in(file);
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  return ss.str();
+}
+
+double summary_number(const std::string& text, const std::string& key) {
   const auto at = text.find("\"" + key + "\": ");
   if (at == std::string::npos) return NAN;
   return std::atof(text.c_str() + at + key.size() + 4);
+}
+
+std::string summary_status(const std::string& text) {
+  const std::string key = "\"status\": \"";
+  const auto at = text.find(key);
+  if (at == std::string::npos) return "";
+  return text.substr(at + key.size(), text.find('"', at + key.size()) - at - key.size());
 }
 
 }  // namespace
@@ -75,13 +86,16 @@ int sweep_command(const std::vector<std::string>& args) {
   }
   if (file.empty()) return sweep_usage("expected CASE.yaml");
   if (to < from) return sweep_usage("--to must not be below --from");
-  double sigma_f = 0.0, rho = 1000.0, g = 9.81;
+  double sigma_f = 0.0, rho = 0.0, g = 0.0;
   std::string name;
   try {
     const Case c = load_case(file, base.overrides);
     if (!c.has_fluid || !c.has_ice) return sweep_usage(file + ": a sweep needs a coupled case (fluid: and ice:)");
     const config::Section root = config::Section::parse_text(c.text, file);
     sigma_f = ice_service::config_from_case(root).material.flexural_strength;
+    const fluid::FluidConfig fc = fluid_service::config_from_case(root);
+    rho = fc.rho0;
+    g = fc.gravity;
     name = c.run.name;
   } catch (const config::CaseError& e) {
     std::cerr << "floecoupler: " << e.what() << "\n";
@@ -92,41 +106,82 @@ int sweep_command(const std::vector<std::string>& args) {
               to, step, strain);
   Json results = Json::array();
   double found = NAN;
+  // sweep.json is rewritten after every height, so an interrupted or failed sweep keeps its
+  // results; the same command continues it (finished heights are read back, an interrupted
+  // one is resumed from its checkpoint).
+  auto write_results = [&](const std::string& status) {
+    fs::create_directories(out);
+    write_file_atomically(out / "sweep.json", Json::object()
+                                                  .set("case", Json::string(file))
+                                                  .set("status", Json::string(status))
+                                                  .set("strain_criterion", Json::number(strain))
+                                                  .set("min_breaking_ratio", Json::number(found))
+                                                  .set("runs", results)
+                                                  .dump());
+  };
   const int count = static_cast<int>(std::floor((to - from) / step + 1e-9)) + 1;
   for (int k = 0; k < count; ++k) {
     const double ratio = from + k * step;
     const double height = ratio * sigma_f / (rho * g);
     char tag[64];
     std::snprintf(tag, sizeof tag, "ratio_%.5f", ratio);
+    const fs::path folder = out / tag;
     RunOptions o = base;
     o.case_file = file;
-    o.out_dir = out / tag;
-    o.overrides.push_back("fluid.wavemaker.height=" + std::to_string(height));
-    o.progress = false;
-    o.quiet_summary = true;
-    o.plots = false;
-    const int rc = run_case(o);
-    const double eps = summary_number(o.out_dir / "summary.json", "max_plastic_strain");
+    o.out_dir = folder;
+    char value[64];
+    std::snprintf(value, sizeof value, "%.10g", height);
+    o.overrides.push_back("fluid.wavemaker.height=" + std::string(value));
+    // The rest of a run after the floe yields tells the sweep nothing.
+    std::snprintf(value, sizeof value, "%.10g", strain);
+    o.overrides.push_back("run.stop_at_plastic_strain=" + std::string(value));
+    // A run left in the folder by an earlier sweep counts only if it ran this very case.
+    const std::string before = slurp_file(folder / "summary.json"), status = summary_status(before);
+    const std::string hash = load_case(file, o.overrides).hash;
+    const bool same_case = before.empty() ? case_hash(slurp_file(folder / "case.yaml")) == hash
+                                          : before.find("\"case_hash\": \"" + hash + "\"") != std::string::npos;
+    int rc = 0;
+    const char* how = "completed";
+    if (same_case && status == "completed") {
+      how = "completed earlier";
+    } else {
+      // A run killed outright has no summary, but may have a checkpoint.
+      if ((same_case && (status == "interrupted" || status == "stopped")) ||
+          (same_case && status.empty() && fs::exists(folder / "checkpoint" / "latest"))) {
+        o.case_file.clear();
+        o.overrides.clear();  // the folder's case.yaml has them
+        o.resume_dir = folder;
+        how = "resumed, completed";
+      }
+      o.progress = false;
+      o.quiet_summary = true;
+      o.plots = false;
+      rc = run_case(o);
+    }
+    const double eps = summary_number(slurp_file(folder / "summary.json"), "max_plastic_strain");
     std::printf("  rho g H / sigma_f = %.4f (H = %.5g m): %s, max plastic strain %.4g\n", ratio, height,
-                rc == 0 ? "completed" : "FAILED", eps);
+                rc == 0 ? how : "FAILED", eps);
     results.push(Json::object()
                      .set("ratio", Json::number(ratio))
                      .set("height_m", Json::number(height))
                      .set("exit_code", Json::integer(rc))
-                     .set("max_plastic_strain", Json::number(eps)));
-    if (rc != 0) return rc;
+                     .set("max_plastic_strain", Json::number(eps))
+                     .set("folder", Json::string(folder.string())));
+    if (rc != 0) {
+      write_results("stopped at rho g H / sigma_f = " + std::string(tag + 6) + " (exit " + std::to_string(rc) + ")");
+      std::fprintf(stderr,
+                   "floecoupler: sweep stopped at rho g H / sigma_f = %.4f (exit %d, see %s); results so far in %s; "
+                   "the same command continues the sweep\n",
+                   ratio, rc, (folder / "summary.json").string().c_str(), (out / "sweep.json").string().c_str());
+      return rc;
+    }
     if (eps >= strain) {
       found = ratio;
       break;
     }
+    write_results("in progress");
   }
-  fs::create_directories(out);
-  write_file_atomically(out / "sweep.json", Json::object()
-                                                .set("case", Json::string(file))
-                                                .set("strain_criterion", Json::number(strain))
-                                                .set("min_breaking_ratio", Json::number(found))
-                                                .set("runs", std::move(results))
-                                                .dump());
+  write_results("done");
   if (std::isnan(found)) std::printf("no height up to rho g H / sigma_f = %g broke the floe\n", to);
   else std::printf("minimum breaking height: rho g H_min / sigma_f = %.4f (H = %.5g m); %s\n", found,
                    found * sigma_f / (rho * g), (out / "sweep.json").string().c_str());

@@ -42,6 +42,7 @@ struct RunSettings {
   long ice_only_substeps = 20;      // sub-steps per macro step when there is no fluid
   double depth_m = 0.0;             // water depth D for nondimensional outputs (0: none)
   double stop_after_fracture_s = 0.0;  // end the run this long after the first fracture (0: off)
+  double stop_at_plastic_strain = 0.0;  // end it once the floe's largest eps_p reaches this (0: off)
   std::uint32_t heartbeat_ms = 500;
   std::uint32_t timeout_ms = 5000;
   std::uint32_t reply_timeout_ms = 600000;  // longest a single step may take
