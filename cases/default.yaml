@@ -1,6 +1,6 @@
 # The demo: a solitary wave breaks a thin, weak floe in a short tank (coupled fluid + ice).
 # Small enough to finish in about a minute on 2 cores. The tank is short (3 m) and closed. The
-# wave's crest yields the floe in bending about 0.45 m from its up-wave edge at t ~ 1.7 s (plastic
+# wave's crest yields the floe in bending about 0.44 m from its up-wave edge at t ~ 1.7 s (plastic
 # strain past the paper's 0.1); the crack opens into two pieces at t ~ 2.6 s, while the wave
 # reflected from the far wall (3 m) comes back. As in the paper's convergence runs (Section
 # 5.1.1) the run stops shortly after the floe has broken (run.stop_after_fracture).

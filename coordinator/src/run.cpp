@@ -123,7 +123,8 @@ class Run {
   double heave_trough_to_peak() const;
   std::string where() const;
   void stop_services(const std::string& reason);
-  void note_floe_lattice() const;  // says on stderr when whole particles change the floe's size
+  void note_floe_lattice() const;
+  void write_fracture_events(const std::vector<FractureEvent>& events, bool fresh) const;  // says on stderr when whole particles change the floe's size
 
   const RunOptions& opt_;
   Case case_;
@@ -458,6 +459,21 @@ void make_plots(const fs::path& out) {
               << " to see why\n";
 }
 
+// fracture_events.csv: one line per fracture event, written when it is found, so a run that is
+// killed outright still has them (summary.json is written at the end).
+void Run::write_fracture_events(const std::vector<FractureEvent>& events, bool fresh) const {
+  if (events.empty() && !fresh) return;
+  std::ofstream f(out_ / "fracture_events.csv", fresh ? std::ios::trunc : std::ios::app);
+  if (fresh) f << "t_s,t_nd,x_m,along_m,along_over_D\n";
+  const double depth = case_.run.depth_m;
+  char line[200];
+  for (const auto& e : events) {
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g\n", e.t_s,
+                  depth > 0 ? e.t_s * std::sqrt(9.81 / depth) : NAN, e.x_m, e.along_m, depth > 0 ? e.along_m / depth : NAN);
+    f << line;
+  }
+}
+
 void Run::note_floe_lattice() const {
   if (!case_.has_ice) return;
   std::string note;
@@ -490,12 +506,14 @@ int Run::execute() {
         throw config::CaseError(out_.string() + ": no checkpoint/latest in this folder; expected a run folder with a checkpoint");
       resume_from(folder);
       collect_diagnostic_names();
+      write_fracture_events(breakup_.events(), true);  // the checkpoint's; later ones are found again
     } else {
       note_floe_lattice();
       initialise_state(state_, peers_);
       if (peers_.ice) breakup_.start(state_.ice, scalar(state_.ice.diagnostics(), "dx_m", 0.01));
       collect_diagnostic_names();
       series_->set_columns(make_columns());
+      if (peers_.ice) write_fracture_events(breakup_.events(), true);
       record_row();
       snapshot();
       next_output_s_ = case_.run.output_interval_s;
@@ -508,7 +526,7 @@ int Run::execute() {
     ice_handler_at_loop_ = peers_.ice ? peers_.ice->handler_seconds() : 0.0;
     while (state_.time_s < case_.run.t_end_s - eps) {
       schedule->advance(state_, peers_, case_.run);
-      if (peers_.ice) breakup_.update(state_.ice, state_.time_s);
+      if (peers_.ice) write_fracture_events(breakup_.update(state_.ice, state_.time_s), false);
       record_row();
       if (state_.time_s >= next_output_s_ - eps) {
         snapshot();

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -169,11 +170,24 @@ TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
       << slurp(out.string() + ".log");
   const std::string summary = slurp(out / "summary.json");
   EXPECT_NE(summary.find("\"pieces\": 2,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"fragments\": 2,"), std::string::npos) << summary;
   const auto at = summary.find("\"fracture_length_m\": ");
   ASSERT_NE(at, std::string::npos);
   const double length = std::stod(summary.substr(at + 21));
   EXPECT_GT(length, 0.35);
   EXPECT_LT(length, 0.55);
+  // The event was written to fracture_events.csv when it was found: t_s,t_nd,x_m,along_m,...
+  std::istringstream events(slurp(out / "fracture_events.csv"));
+  std::string header, first;
+  std::getline(events, header);
+  std::getline(events, first);
+  EXPECT_EQ(header, "t_s,t_nd,x_m,along_m,along_over_D");
+  std::vector<double> cols;
+  std::istringstream row(first);
+  for (std::string c; std::getline(row, c, ',');) cols.push_back(std::stod(c));
+  ASSERT_EQ(cols.size(), 5u) << first;
+  EXPECT_NEAR(cols[3], length, 1e-9);
+  EXPECT_NEAR(cols[4], length / 0.2, 1e-9);
   const auto lengths = summary.find("\"piece_lengths_m\": [");
   ASSERT_NE(lengths, std::string::npos);
   std::istringstream in(summary.substr(lengths + 20));
