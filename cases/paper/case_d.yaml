@@ -9,8 +9,9 @@ run:
   t_end: 90 sqrt(D/g)
   output_interval: 0.5 sqrt(D/g)
   checkpoint_every: 5000    # macro steps
-  max_substeps: 12          # chosen: n <= 12 and mu = rho_f c_f T / (rho_I th) <= 0.07; at the
-                            # Eq. 14-15 default case A's floe yields in still water (docs/coupling.md)
+  max_substeps: 12          # chosen: n <= 12 and mu = rho_f c_f n dt_I / (rho_I th) <= 0.07
+                            # for this floe (docs/coupling.md); at the Eq. 14-15 default
+                            # (n ~ 22) case A's floe yields in still water (added mass)
 fluid:
   dx: 0.0125 D              # the paper's converged resolution (Section 5.1.1, N = 385,200)
   h_over_dx: 2.0            # chosen (the paper does not state h/dx): the square start lattice is

@@ -9,6 +9,8 @@ run:
   t_end: 90 sqrt(D/g)
   output_interval: 0.5 sqrt(D/g)
   checkpoint_every: 5000    # macro steps
+  # max_substeps not set: the frozen-force bound already gives n = 9 and mu < 0.06 for this thick
+  # floe (docs/coupling.md)
 fluid:
   dx: 0.0125 D              # the paper's converged resolution (Section 5.1.1, N = 385,200)
   h_over_dx: 2.0            # chosen (the paper does not state h/dx): the square start lattice is
