@@ -36,8 +36,9 @@ fluid:
     x_focus: 25 D
     t_focus: 95 sqrt(D/g)   # focus at t = 100 counted from the paddle's start at t = 5
     components: 29
-    f_min: 0.6              # chosen: Hz, band of Baldock et al. (1996)-like groups at D = 0.4 m
-    f_max: 1.2
+    f_min: 0.6              # chosen: Hz (0.121 / sqrt(D/g)), band of Baldock et al. (1996)-like
+    f_max: 1.2              # groups at D = 0.4 m (1.2 Hz: 0.242 / sqrt(D/g))
+    ramp_periods: 3         # chosen: the paddle ramps up over 3 periods of the band's centre (paper silent)
     start_time: 5 sqrt(D/g)
   sponge:                   # chosen: absorbs the far-end reflection (the paper's tank length is kept)
     length: 6 D
