@@ -146,8 +146,8 @@ int sweep_command(const std::vector<std::string>& args) {
       how = "completed earlier";
     } else {
       // A run killed outright has no summary, but may have a checkpoint.
-      if ((same_case && (status == "interrupted" || status == "stopped")) ||
-          (same_case && status.empty() && fs::exists(folder / "checkpoint" / "latest"))) {
+      if (same_case && (status == "interrupted" || status == "stopped" ||
+                        (status.empty() && fs::exists(folder / "checkpoint" / "latest")))) {
         o.case_file.clear();
         o.overrides.clear();  // the folder's case.yaml has them
         o.resume_dir = folder;
