@@ -428,6 +428,14 @@ void Run::write_summary(const std::string& status, const std::string& error) {
     if (p.across) lengths.push(Json::number(breakup_.length_along(p)));
   j.set("piece_lengths_m", std::move(lengths));
   j.set("max_plastic_strain", Json::number(peers_.ice ? state_.ice.max_plastic_strain() : 0.0));
+  // The paper measures the fracture length to the breaking point, where the accumulated plastic
+  // strain is large (past 0.1, Section 5.1.2); a crack there may not have separated the pieces.
+  const double breaking =
+      peers_.ice && state_.ice.max_plastic_strain() >= 0.1
+          ? scalar(state_.ice.diagnostics(), "max_plastic_strain_along_m", NAN) : NAN;
+  j.set("breaking_point_along_m", Json::number(breaking));
+  j.set("breaking_point_over_D",
+        case_.run.depth_m > 0 ? Json::number(breaking / case_.run.depth_m) : Json::number(NAN));
   if (peers_.ice && peers_.fluid) {
     const double ym = heave_trough_to_peak();
     j.set("heave_trough_to_peak_m", Json::number(ym));

@@ -154,6 +154,7 @@ class IceAdapter final : public service_kit::SolverAdapter {
     add(*r, "max_principal_stress_Pa", t.max_principal_stress);
     add(*r, "max_principal_stress_x_m", t.max_principal_stress_x);
     add(*r, "max_principal_stress_along_m", t.max_principal_stress_along);
+    add(*r, "max_plastic_strain_along_m", t.max_plastic_strain_along);
   }
 
   std::string snapshot(const std::string& out_dir, unsigned index) override {

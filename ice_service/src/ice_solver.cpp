@@ -390,6 +390,7 @@ IceTotals IceSolver::totals() const {
   const double G = dp_.shear_modulus, K = dp_.bulk_modulus;
   t.max_principal_stress = -std::numeric_limits<double>::infinity();
   const double x0_min = x0_.empty() ? 0.0 : *std::min_element(x0_.begin(), x0_.end());
+  double max_eps_p = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {
     const double centre = 0.5 * (sxx_[i] + syy_[i]), half_diff = 0.5 * (sxx_[i] - syy_[i]);
     const double sigma1 = centre + std::sqrt(half_diff * half_diff + sxy_[i] * sxy_[i]);
@@ -397,6 +398,10 @@ IceTotals IceSolver::totals() const {
       t.max_principal_stress = sigma1;
       t.max_principal_stress_x = x_[i];
       t.max_principal_stress_along = x0_[i] - (x0_min - 0.5 * cfg_.dx);
+    }
+    if (eps_p_[i] > max_eps_p) {
+      max_eps_p = eps_p_[i];
+      t.max_plastic_strain_along = x0_[i] - (x0_min - 0.5 * cfg_.dx);
     }
     const double m = mass_[i];
     t.kinetic_energy += 0.5 * m * (vx_[i] * vx_[i] + vy_[i] * vy_[i]);

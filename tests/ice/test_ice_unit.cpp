@@ -349,6 +349,10 @@ TEST(IceUnit, TotalsReportTheLargestPrincipalStressAndWhere) {
   EXPECT_EQ(t.max_principal_stress_x, s.x()[17]);
   // small_block starts at x = 0 with its first particle centres at dx/2
   EXPECT_NEAR(t.max_principal_stress_along, s.x()[17], 1e-15);
+  EXPECT_TRUE(std::isnan(t.max_plastic_strain_along));  // nothing yielded
+  s.set_plastic_strain(5, 0.05);
+  s.set_plastic_strain(11, 0.3);
+  EXPECT_NEAR(s.totals().max_plastic_strain_along, s.x()[11], 1e-15);
   s.set_stress(17, {0.0, 0.0, 0.0, 0.0});
   EXPECT_NEAR(s.totals().max_principal_stress, 7.0e3, 1e-9);
   EXPECT_EQ(s.totals().max_principal_stress_x, s.x()[3]);

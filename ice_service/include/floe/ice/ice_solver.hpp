@@ -18,6 +18,7 @@
 // density from J (reference_configuration.hpp, docs/ice-model.md "Formulation").
 #include <cstdint>
 #include <iosfwd>
+#include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -60,6 +61,9 @@ struct IceTotals {
   double max_principal_stress = 0.0;
   double max_principal_stress_x = 0.0;
   double max_principal_stress_along = 0.0;
+  // Where the accumulated plastic strain is largest, along the floe as it lay at the start: the
+  // paper's breaking point once it passes 0.1 (Section 5.1.2). NaN while no particle yielded.
+  double max_plastic_strain_along = std::numeric_limits<double>::quiet_NaN();
 };
 
 class IceSolver {
@@ -108,6 +112,7 @@ class IceSolver {
   std::span<const double> plastic_strain() const { return eps_p_; }
   Stress stress(std::size_t i) const { return {sxx_[i], syy_[i], sxy_[i], szz_[i]}; }
   void set_stress(std::size_t i, const Stress& s);  // prestress (tests, restarts)
+  void set_plastic_strain(std::size_t i, double eps_p) { eps_p_[i] = eps_p; }  // tests
   double max_plastic_strain() const;
 
   // --- fracture ---
