@@ -24,6 +24,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import h5py  # noqa: E402
+import yaml  # noqa: E402
 
 
 def read_timeseries(out):
@@ -49,15 +50,18 @@ def probe_labels(out):
     """fluid_eta_K_m -> "probe K at x = ..." from the run's own case.yaml (x as the case gives it,
     "10 D" or metres); the column name when the case cannot be read."""
     try:
-        import yaml
         with open(os.path.join(out, "case.yaml")) as f:
             probes = ((yaml.safe_load(f) or {}).get("fluid") or {}).get("probes") or []
-    except (OSError, ImportError, ValueError, AttributeError):
+    except (OSError, ValueError, AttributeError, yaml.YAMLError):
         probes = []
     labels = {}
     for k, x in enumerate(probes):
         text = str(x).strip()
-        labels[f"fluid_eta_{k}_m"] = f"probe {k} at x = {text if text.endswith('D') else text + ' m'}"
+        try:
+            text = f"{float(text):g} m"  # a bare number is metres
+        except ValueError:
+            pass  # "10 D", "2.5 m"
+        labels[f"fluid_eta_{k}_m"] = f"probe {k} at x = {text}"
     return labels
 
 

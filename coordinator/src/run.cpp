@@ -73,9 +73,11 @@ void prepare_out_dir(const fs::path& out, bool resume) {
   fs::create_directories(out / "checkpoint", ec);
   fs::create_directories(out / "plots", ec);
   if (!resume) {
-    // A fresh run in an old folder: drop the old run's snapshots and checkpoints.
+    // A fresh run in an old folder: drop the old run's snapshots, checkpoints and summary (a
+    // sweep reads a summary as the state of that folder's run).
     for (const char* sub : {"snapshots", "checkpoint"})
       for (const auto& e : fs::directory_iterator(out / sub, ec)) fs::remove_all(e.path(), ec);
+    fs::remove(out / "summary.json", ec);
   }
 }
 
@@ -123,8 +125,8 @@ class Run {
   double heave_trough_to_peak() const;
   std::string where() const;
   void stop_services(const std::string& reason);
-  void note_floe_lattice() const;
-  void write_fracture_events(const std::vector<FractureEvent>& events, bool fresh) const;  // says on stderr when whole particles change the floe's size
+  void note_floe_lattice() const;  // says on stderr when whole particles change the floe's size
+  void write_fracture_events(const std::vector<FractureEvent>& events, bool fresh) const;
 
   const RunOptions& opt_;
   Case case_;
@@ -265,6 +267,17 @@ void Run::record_row() {
     for (const auto& d : ice_diag_) row.push_back(scalar(state_.ice.diagnostics(), d));
   }
   for (const auto& d : fluid_diag_) row.push_back(scalar(state_.fluid.diagnostics(), d));
+  const std::vector<std::string>& columns = series_->columns();
+  if (columns.size() != row.size() || columns != make_columns()) {
+    // Resumed from a checkpoint of an older version, whose time series has other columns: keep
+    // its columns, filled by name (NaN for one this version no longer has).
+    const std::vector<std::string> now = make_columns();
+    std::vector<double> by_name(columns.size(), NAN);
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      if (const auto it = std::find(now.begin(), now.end(), columns[k]); it != now.end())
+        by_name[k] = row[static_cast<std::size_t>(it - now.begin())];
+    row = std::move(by_name);
+  }
   series_->append(row);
 }
 
@@ -332,6 +345,7 @@ void Run::resume_from(const fs::path& folder) {
   }
   state_ = c.state;
   breakup_.restore(c.events, c.edge_x, c.middle_id, c.middle_y0, c.merge_distance, c.initial_x);
+  if (peers_.ice) breakup_.update(state_.ice, state_.time_s);  // the pieces, for a summary before the next step
   series_->restore(c.columns, c.rows);
   next_snapshot_ = c.next_snapshot;
   next_output_s_ = c.next_output_s;
@@ -345,7 +359,7 @@ std::string Run::where() const {
   return buf;
 }
 
-// Y_m of Fig. 12 for a regular-wave case: over the periods after the wavemaker's ramp, up to
+// Y_m of Fig. 12 for a regular-wave case: over the whole periods from heave_window_start, up to
 // the first fracture.
 double Run::heave_window_start() const {
   const config::Section root = config::Section::parse_text(case_.text, case_.file);
@@ -424,8 +438,12 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   j.set("fracture_length_over_D",
         fl >= 0 && case_.run.depth_m > 0 ? Json::number(fl / case_.run.depth_m) : Json::number(NAN));
   Json lengths = Json::array();
+  std::vector<PieceExtent> across;
   for (const auto& p : breakup_.pieces())
-    if (p.across) lengths.push(Json::number(breakup_.length_along(p)));
+    if (p.across) across.push_back(p);
+  std::sort(across.begin(), across.end(),
+            [](const PieceExtent& a, const PieceExtent& b) { return a.along_min < b.along_min; });
+  for (const auto& p : across) lengths.push(Json::number(breakup_.length_along(p)));
   j.set("piece_lengths_m", std::move(lengths));
   j.set("max_plastic_strain", Json::number(peers_.ice ? state_.ice.max_plastic_strain() : 0.0));
   // The paper measures the fracture length to the breaking point, where the accumulated plastic
@@ -514,7 +532,7 @@ int Run::execute() {
         throw config::CaseError(out_.string() + ": no checkpoint/latest in this folder; expected a run folder with a checkpoint");
       resume_from(folder);
       collect_diagnostic_names();
-      write_fracture_events(breakup_.events(), true);  // the checkpoint's; later ones are found again
+      if (peers_.ice) write_fracture_events(breakup_.events(), true);  // the checkpoint's; later ones are found again
     } else {
       note_floe_lattice();
       initialise_state(state_, peers_);

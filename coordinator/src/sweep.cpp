@@ -137,7 +137,15 @@ int sweep_command(const std::vector<std::string>& args) {
     o.overrides.push_back("run.stop_at_plastic_strain=" + std::string(value));
     // A run left in the folder by an earlier sweep counts only if it ran this very case.
     const std::string before = slurp_file(folder / "summary.json"), status = summary_status(before);
-    const std::string hash = load_case(file, o.overrides).hash;
+    std::string hash;
+    try {
+      hash = load_case(file, o.overrides).hash;
+    } catch (const config::CaseError& e) {  // e.g. a height past the breaking limit of the wave
+      std::fprintf(stderr, "floecoupler: %s\n", e.what());
+      write_results("stopped at rho g H / sigma_f = " + std::string(tag + 6) + ": " + e.what());
+      std::printf("  rho g H / sigma_f = %.4f (H = %.5g m): not run, the case refuses this height\n", ratio, height);
+      return exit_bad_input;
+    }
     const bool same_case = before.empty() ? case_hash(slurp_file(folder / "case.yaml")) == hash
                                           : before.find("\"case_hash\": \"" + hash + "\"") != std::string::npos;
     int rc = 0;

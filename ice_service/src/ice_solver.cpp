@@ -124,7 +124,7 @@ void IceSolver::apply_initial_velocity() {
 
 double IceSolver::dt_bound() const { return cfg_.cfl * h_ / sound_speed_; }  // Eq. 14
 
-double IceSolver::thickness_crossing_time() const { return cfg_.floe.thickness / sound_speed_; }
+double IceSolver::thickness_crossing_time() const { return cfg_.floe.built_thickness(dx_) / sound_speed_; }
 
 void IceSolver::set_external_force(std::span<const double> fx, std::span<const double> fy) {
   if (fx.size() != size() || fy.size() != size())

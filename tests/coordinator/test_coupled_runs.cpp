@@ -102,36 +102,37 @@ TEST(CoupledRun, HeaveIsAveragedFromWhenTheFullWaveReachesTheFloe) {
   fs::remove_all(a);
 }
 
-// floecoupler sweep (Fig. 13) on the demo at a coarse dx, whose 2-row floe yields at t = 0.57 s
-// while it settles, whatever the wave. A sweep to t = 0.25 s breaks nothing, and the same command
-// again reuses both runs. A run of the first height stopped by --stop-after is resumed by a
-// sweep to t = 0.6 s, which stops that run at the yield and reports that height. A height
-// whose case changed is run again.
+// floecoupler sweep (Fig. 13) on the demo at a coarse dx, to t = 0.25 s. Its 2-row floe yields
+// a little while it settles, whatever the wave: eps_p 0.03 at t = 0.12 s, 0.06 by 0.25 s. With
+// the paper's 0.1 nothing breaks, and the same command again reuses both runs. A run of the
+// first height stopped by --stop-after is resumed by a sweep with --strain 0.03, which ends that
+// run at the yield and reports that height. A height whose case changed is run again; one the
+// case refuses stops the sweep with the results so far.
 TEST(Sweep, EndsEachRunAtTheYieldKeepsItsResultsAndContinues) {
   const fs::path out = scratch("sweep");
   const std::string demo = std::string(FLOE_SOURCE_DIR) + "/cases/default.yaml";
-  const std::string sweep = "sweep " + demo + " --set fluid.dx=0.02 --from 0.01 --to 0.02 --step 0.01 --in-process --out " +
-                            out.string();
+  const std::string sweep = "sweep " + demo + " --set fluid.dx=0.02 --set run.t_end=0.25 --from 0.01 --to 0.02 --step 0.01"
+                            " --in-process --out " + out.string();
   const std::string log = out.string() + ".log";
-  ASSERT_EQ(run(sweep + " --set run.t_end=0.25", log), 0) << slurp(log);
+  ASSERT_EQ(run(sweep, log), 0) << slurp(log);
   EXPECT_NE(slurp(log).find("no height up to rho g H / sigma_f = 0.02 broke the floe"), std::string::npos) << slurp(log);
   std::string json = slurp(out / "sweep.json");
   EXPECT_NE(json.find("\"status\": \"done\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"min_breaking_ratio\": null"), std::string::npos) << json;
-  ASSERT_EQ(run(sweep + " --set run.t_end=0.25", log), 0) << slurp(log);
+  ASSERT_EQ(run(sweep, log), 0) << slurp(log);
   std::string text = slurp(log);
   EXPECT_NE(text.find("0.0100 (H = 0.0040775 m): completed earlier"), std::string::npos) << text;
   EXPECT_NE(text.find("0.0200 (H = 0.0081549 m): completed earlier"), std::string::npos) << text;
 
   // 4000 Pa x 0.01 / (1000 kg/m^3 x 9.81 m/s^2) = 0.004077471967 m, as the sweep writes it.
   const fs::path first = out / "ratio_0.01000";
-  ASSERT_EQ(run("run " + demo + " --set fluid.dx=0.02 --set run.t_end=0.6 --set fluid.wavemaker.height=0.004077471967"
-                    " --set run.stop_at_plastic_strain=0.1 --stop-after 100 --in-process --no-progress --no-plots --out " +
+  ASSERT_EQ(run("run " + demo + " --set fluid.dx=0.02 --set run.t_end=0.25 --set fluid.wavemaker.height=0.004077471967"
+                    " --set run.stop_at_plastic_strain=0.03 --stop-after 100 --in-process --no-progress --no-plots --out " +
                     first.string(),
                 log),
             0)
       << slurp(log);
-  ASSERT_EQ(run(sweep + " --set run.t_end=0.6", log), 0) << slurp(log);
+  ASSERT_EQ(run(sweep + " --strain 0.03", log), 0) << slurp(log);
   text = slurp(log);
   EXPECT_NE(text.find("0.0100 (H = 0.0040775 m): resumed, completed"), std::string::npos) << text;
   EXPECT_NE(text.find("minimum breaking height: rho g H_min / sigma_f = 0.0100"), std::string::npos) << text;
@@ -139,12 +140,21 @@ TEST(Sweep, EndsEachRunAtTheYieldKeepsItsResultsAndContinues) {
   EXPECT_NE(summary.find("\"ended\": \"run.stop_at_plastic_strain"), std::string::npos) << summary;
   const auto at = summary.find("\"t_end_s\": ");
   ASSERT_NE(at, std::string::npos);
-  EXPECT_LT(std::stod(summary.substr(at + 11)), 0.6);  // ended at the yield, before t_end
+  EXPECT_LT(std::stod(summary.substr(at + 11)), 0.2);  // ended at the yield, before t_end
 
-  ASSERT_EQ(run(sweep + " --set run.t_end=0.25", log), 0) << slurp(log);
+  ASSERT_EQ(run(sweep, log), 0) << slurp(log);
   text = slurp(log);
   EXPECT_NE(text.find("0.0100 (H = 0.0040775 m): completed, max plastic strain"), std::string::npos) << text;
   EXPECT_NE(text.find("0.0200 (H = 0.0081549 m): completed earlier"), std::string::npos) << text;
+
+  // A height past the wave's breaking limit stops the sweep with a clear error and the results
+  // so far, instead of aborting.
+  ASSERT_EQ(run(sweep + " --to 0.5 --step 0.49", log), 2) << slurp(log);
+  text = slurp(log);
+  EXPECT_NE(text.find("fluid.wavemaker.height: H/D = 1.01937 exceeds the breaking limit 0.78"), std::string::npos) << text;
+  json = slurp(out / "sweep.json");
+  EXPECT_NE(json.find("\"status\": \"stopped at rho g H / sigma_f = 0.50000: "), std::string::npos) << json;
+  EXPECT_NE(json.find("\"ratio\": 0.01"), std::string::npos) << json;  // the height before it is kept
   fs::remove_all(out);
   fs::remove(log);
 }

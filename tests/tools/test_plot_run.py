@@ -24,7 +24,7 @@ class PlotRun(unittest.TestCase):
         out = self.out = self.tmp.name
         os.makedirs(os.path.join(out, "snapshots"))
         with open(os.path.join(out, "case.yaml"), "w") as f:
-            f.write("units: {D: 0.4}\nfluid:\n  probes: [10 D, 2.5]\n")
+            f.write("units: {D: 0.4}\nfluid:\n  probes: [10 D, 2.5, 3 m]\n")
         with open(os.path.join(out, "timeseries.csv"), "w") as f:
             f.write("t_s,fluid_eta_0_m,fluid_eta_1_m,heave_m,pieces,fragments\n")
             for k in range(20):
@@ -75,7 +75,11 @@ class PlotRun(unittest.TestCase):
 
     def test_probes_are_named_by_their_x(self):
         self.assertEqual(plot_run.probe_labels(self.out),
-                         {"fluid_eta_0_m": "probe 0 at x = 10 D", "fluid_eta_1_m": "probe 1 at x = 2.5 m"})
+                         {"fluid_eta_0_m": "probe 0 at x = 10 D", "fluid_eta_1_m": "probe 1 at x = 2.5 m",
+                          "fluid_eta_2_m": "probe 2 at x = 3 m"})
+        with open(os.path.join(self.out, "case.yaml"), "w") as f:
+            f.write("fluid: [unclosed\n")
+        self.assertEqual(plot_run.probe_labels(self.out), {})  # the plots fall back to the column names
 
 
 if __name__ == "__main__":
