@@ -38,7 +38,8 @@ VARIANTS = ("_no_treatment: run.schedule=per_substep_force (Section 5.1.5); _no_
 SOLITARY = (("solitary_h015", 0.15), ("solitary_h0225", 0.225), ("solitary_h030", 0.3))
 FOCUSED = (("focused_a005", 0.05), ("focused_a0075", 0.075), ("focused_a010", 0.1))
 SUMMARY_KEYS = ("status", "depth_m", "fracture_length_over_D", "pieces", "piece_lengths_m",
-                "fracture_events", "t_end_nd", "wall_seconds")
+                "fracture_events", "t_end_nd", "wall_seconds", "fragments", "max_plastic_strain",
+                "breaking_point_over_D")
 
 
 def base_case(name):
