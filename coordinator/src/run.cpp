@@ -120,9 +120,14 @@ class Run {
   void record_row();
   std::vector<std::string> make_columns() const;
   void collect_diagnostic_names();
+  void map_checkpoint_columns();  // after a resume: this version's row -> the checkpoint's columns
   void write_summary(const std::string& status, const std::string& error);
-  double heave_window_start() const;  // when the full-height regular wave reaches the floe's middle
-  double heave_trough_to_peak() const;
+  struct HeaveWindow {
+    double start_s = NAN;  // when the full-height regular wave reaches the floe's middle (NaN: no regular wave)
+    double period_s = NAN;
+  };
+  HeaveWindow heave_window() const;
+  double heave_trough_to_peak(const HeaveWindow& w) const;
   std::string where() const;
   void stop_services(const std::string& reason);
   void note_floe_lattice() const;  // says on stderr when whole particles change the floe's size
@@ -145,6 +150,7 @@ class Run {
   BreakupTracker breakup_;
   std::unique_ptr<TimeSeries> series_;
   std::vector<std::string> fluid_diag_, ice_diag_;
+  std::vector<std::ptrdiff_t> checkpoint_column_source_;  // empty: the row is already in column order
   std::uint32_t next_snapshot_ = 0;
   std::uint64_t last_snapshot_step_ = UINT64_MAX;
   std::string ended_by_;  // the run.stop_* key that ended the run before t_end, if one did
@@ -267,18 +273,26 @@ void Run::record_row() {
     for (const auto& d : ice_diag_) row.push_back(scalar(state_.ice.diagnostics(), d));
   }
   for (const auto& d : fluid_diag_) row.push_back(scalar(state_.fluid.diagnostics(), d));
-  const std::vector<std::string>& columns = series_->columns();
-  if (columns.size() != row.size() || columns != make_columns()) {
-    // Resumed from a checkpoint of an older version, whose time series has other columns: keep
-    // its columns, filled by name (NaN for one this version no longer has).
-    const std::vector<std::string> now = make_columns();
-    std::vector<double> by_name(columns.size(), NAN);
-    for (std::size_t k = 0; k < columns.size(); ++k)
-      if (const auto it = std::find(now.begin(), now.end(), columns[k]); it != now.end())
-        by_name[k] = row[static_cast<std::size_t>(it - now.begin())];
+  if (!checkpoint_column_source_.empty()) {
+    std::vector<double> by_name(checkpoint_column_source_.size(), NAN);
+    for (std::size_t k = 0; k < by_name.size(); ++k)
+      if (checkpoint_column_source_[k] >= 0) by_name[k] = row[static_cast<std::size_t>(checkpoint_column_source_[k])];
     row = std::move(by_name);
   }
   series_->append(row);
+}
+
+void Run::map_checkpoint_columns() {
+  const std::vector<std::string> now = make_columns();
+  const std::vector<std::string>& columns = series_->columns();
+  checkpoint_column_source_.clear();
+  if (columns == now) return;
+  // Resumed from a checkpoint of an older version, whose time series has other columns: keep
+  // its columns, filled by name (NaN for one this version no longer has).
+  for (const auto& c : columns) {
+    const auto it = std::find(now.begin(), now.end(), c);
+    checkpoint_column_source_.push_back(it == now.end() ? -1 : it - now.begin());
+  }
 }
 
 void Run::snapshot() {
@@ -359,26 +373,24 @@ std::string Run::where() const {
   return buf;
 }
 
-// Y_m of Fig. 12 for a regular-wave case: over the whole periods from heave_window_start, up to
-// the first fracture.
-double Run::heave_window_start() const {
+// Y_m of Fig. 12 for a regular-wave case: over the whole periods of the window, up to the
+// first fracture.
+Run::HeaveWindow Run::heave_window() const {
   const config::Section root = config::Section::parse_text(case_.text, case_.file);
   const fluid::FluidConfig fc = fluid_service::config_from_case(root);
-  if (fc.wavemaker.type != fluid::WavemakerType::regular) return NAN;
+  if (fc.wavemaker.type != fluid::WavemakerType::regular) return {};
   const ice::IceConfig ic = ice_service::config_from_case(root);
   // The full-height wave leaves the paddle (at x = 0) at the ramp's end and reaches the floe's
   // middle at the linear group velocity; the periods before are still water or the ramp there.
   const double x_mid = ic.floe.left_edge + 0.5 * ic.floe.built_length(ic.dx);
   const double omega = 2.0 * std::numbers::pi / fc.wavemaker.period;
-  return fc.wavemaker.start_time + fc.wavemaker.ramp_periods * fc.wavemaker.period +
-         x_mid / fluid::group_velocity(omega, fc.depth, fc.gravity);
+  return {fc.wavemaker.start_time + fc.wavemaker.ramp_periods * fc.wavemaker.period +
+              x_mid / fluid::group_velocity(omega, fc.depth, fc.gravity),
+          fc.wavemaker.period};
 }
 
-double Run::heave_trough_to_peak() const {
-  const double start = heave_window_start();
-  if (std::isnan(start)) return NAN;
-  const double period =
-      fluid_service::config_from_case(config::Section::parse_text(case_.text, case_.file)).wavemaker.period;
+double Run::heave_trough_to_peak(const HeaveWindow& w) const {
+  if (std::isnan(w.start_s)) return NAN;
   double stop = state_.time_s;
   for (const auto& e : breakup_.events()) stop = std::min(stop, e.t_s);
   const auto& names = series_->columns();
@@ -390,7 +402,7 @@ double Run::heave_trough_to_peak() const {
     t.push_back(row[static_cast<std::size_t>(t_col)]);
     y.push_back(row[static_cast<std::size_t>(h_col)]);
   }
-  return mean_trough_to_peak(t, y, start, stop, period);
+  return mean_trough_to_peak(t, y, w.start_s, stop, w.period_s);
 }
 
 void Run::write_summary(const std::string& status, const std::string& error) {
@@ -455,9 +467,10 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   j.set("breaking_point_over_D",
         case_.run.depth_m > 0 ? Json::number(breaking / case_.run.depth_m) : Json::number(NAN));
   if (peers_.ice && peers_.fluid) {
-    const double ym = heave_trough_to_peak();
+    const HeaveWindow window = heave_window();
+    const double ym = heave_trough_to_peak(window);
     j.set("heave_trough_to_peak_m", Json::number(ym));
-    j.set("heave_averaged_from_s", Json::number(heave_window_start()));
+    j.set("heave_averaged_from_s", Json::number(window.start_s));
     if (case_.run.depth_m > 0) j.set("heave_trough_to_peak_over_D", Json::number(ym / case_.run.depth_m));
   }
   Json solvers = Json::object();
@@ -532,6 +545,7 @@ int Run::execute() {
         throw config::CaseError(out_.string() + ": no checkpoint/latest in this folder; expected a run folder with a checkpoint");
       resume_from(folder);
       collect_diagnostic_names();
+      map_checkpoint_columns();
       if (peers_.ice) write_fracture_events(breakup_.events(), true);  // the checkpoint's; later ones are found again
     } else {
       note_floe_lattice();
