@@ -120,6 +120,34 @@ def first_plastic(runs, name, depth):
     return None
 
 
+def incident_wave(runs, name, before_nd=None):
+    """The wave that reached the floe, from the two probes up-wave of it (tools/wave_reflection.py):
+    {"periods", "from_nd", "height_ratio": [mean, min, max], "reflection"} over the whole periods
+    after the full-height wave passed the farther probe and before `before_nd` (the first yield),
+    or None (not a regular wave, probes or periods missing)."""
+    try:
+        import wave_reflection
+        w, start, _, rows = wave_reflection.periods(os.path.join(runs, name))
+    except (ImportError, SystemExit):
+        return None
+    unit = (w["depth"] / w["gravity"]) ** 0.5
+    rows = [r for r in rows if before_nd is None or (r[0] + w["period"]) / unit <= before_nd]
+    if not rows:
+        return None
+    ratios = [r[1] / w["height"] for r in rows]
+    return {"periods": len(rows), "from_nd": start / unit,
+            "height_ratio": [sum(ratios) / len(ratios), min(ratios), max(ratios)],
+            "reflection": sum(r[2] for r in rows) / len(rows)}
+
+
+def incident_text(digest):
+    iw = (digest or {}).get("incident_wave")
+    if not iw:
+        return "-"
+    mean, lo, hi = iw["height_ratio"]
+    return f"{mean:.3f} ({lo:.3f}-{hi:.3f}), {iw['reflection']:.3f}; {iw['periods']} from {fmt(iw['from_nd'], 3)}"
+
+
 def first_fracture_time(summary):
     events = summary.get("fracture_events") or []
     if not events:
@@ -259,14 +287,15 @@ def digest(runs, name):
     dx, tank = geometry(runs, name)
     wall, legs = wall_seconds(runs, name, summary)
     fy = first_yield(runs, name, depth)
+    fp = first_plastic(runs, name, depth)
     return {"name": name, "folder": os.path.abspath(os.path.join(runs, name)),
             "host": platform.node(), "machine": platform.machine(), "cores": os.cpu_count(),
             "digested": datetime.date.today().isoformat(),
             "summary": {k: summary.get(k) for k in SUMMARY_KEYS} if summary else None,
             "progress": None if summary else prog, "dx_over_D": dx, "tank_over_D": tank,
-            "wall_seconds": wall, "legs": legs, "first_plastic": first_plastic(runs, name, depth),
+            "wall_seconds": wall, "legs": legs, "first_plastic": fp,
             "first_yield": fy["yield"], "peak_tension": fy["peak"],
-            "crack": fy["crack"]}
+            "crack": fy["crack"], "incident_wave": incident_wave(runs, name, fp[0] if fp else None)}
 
 
 def advancement(d):
@@ -328,15 +357,15 @@ def regular_row(name, d):
     exp, pap = EXPERIMENT.get(base), PAPER.get(name)
     s = (d or {}).get("summary")
     if s is None:
-        return (f"| {name} | | | missing | {fmt(exp)} | | {fmt(pap)} | | | {yield_text(d, exp)} | | | "
-                f"{progress_text(d) or 'not run'} |")
+        return (f"| {name} | | | missing | {fmt(exp)} | | {fmt(pap)} | | | {yield_text(d, exp)} | "
+                f"{incident_text(d)} | | | {progress_text(d) or 'not run'} |")
     fl = s.get("fracture_length_over_D")
     e1 = f"{abs(fl - exp) / exp:.1%}" if fl is not None and exp else "-"
     e2 = f"{abs(fl - pap) / pap:.1%}" if fl is not None and pap else "-"
     dx_text = f"D/{1 / d['dx_over_D']:.0f}" if d.get("dx_over_D") else "?"
     tank_text = f"{d['tank_over_D']:g} D" if d.get("tank_over_D") else "?"
     return (f"| {name} | {dx_text} | {tank_text} | {fmt(fl)} | {fmt(exp)} | {e1} | {fmt(pap)} | {e2} | "
-            f"{fmt(first_fracture_time(s))} | {yield_text(d, exp)} | "
+            f"{fmt(first_fracture_time(s))} | {yield_text(d, exp)} | {incident_text(d)} | "
             f"{s.get('pieces')} | {fmt(d.get('wall_seconds'), 6)} ({d.get('legs')}) | {status_text(s)} |")
 
 
@@ -361,10 +390,16 @@ def main():
              "| first fracture t / sqrt(D/g) | first yield (eps_p > 0): x / D (error vs exp.) at t / sqrt(D/g); each site past eps_p 0.1 "
              "| peak tension before the yield: x / D (error vs exp.), sxx at t / sqrt(D/g) "
              "| largest plastic strain, last snapshot: x / D (error vs exp.), eps_p at t / sqrt(D/g) "
+             "| incident wave before the yield: H / H of the case, mean (range), reflection K_R; periods from t / sqrt(D/g) "
              "| pieces | wall s (legs) | status |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     lines += [regular_row(name, best[name]) for name in REGULAR]
-    lines += ["", f"Variants: {VARIANTS}"]
+    lines += ["", f"Variants: {VARIANTS}", "",
+              "Incident wave: the right-going wave at the wavemaker's frequency, separated from the left-going "
+              "one at the run's two probes up-wave of the floe (tools/wave_reflection.py, Goda & Suzuki 1976), "
+              "one value per whole period from when the full-height wave passed the farther probe to the first "
+              "yield. The piston reflects: what the floe sends back returns as incident wave, so a height ratio "
+              "away from 1 says the floe did not see the case's wave."]
     lines += ["", "## Solitary waves: first piece length (Section 5.2, Fig. 19)", "",
               "| H / D | pieces | first piece length / D | status |", "|---|---|---|---|"]
     for name, h in SOLITARY:

@@ -25,7 +25,8 @@ import os
 import sys
 
 import numpy as np
-import yaml
+
+import case_units
 
 NEEDED = ["t_s", "max_plastic_strain", "force_x_N", "force_y_N", "fluid_ice_gap_min_over_dx", "fluid_near_ice_fluid_pressure_max_Pa",
           "fluid_dummy_pressure_max_Pa", "ice_max_principal_stress_Pa", "ice_max_principal_stress_x_m"]
@@ -34,25 +35,20 @@ NEEDED = ["t_s", "max_plastic_strain", "force_x_N", "force_y_N", "fluid_ice_gap_
 FAST_SPAN = 0.05  # sqrt(D/g): force oscillations faster than about 20 per sqrt(D/g) are "fast"
 
 
-def length_in_m(value, depth):
-    """'8 D' -> 8 depth; a bare number is metres."""
-    if isinstance(value, str) and value.strip().endswith("D"):
-        return float(value.strip()[:-1]) * depth
-    return float(value)
-
-
 def read_case(run):
-    try:
-        with open(os.path.join(run, "case.yaml")) as f:
-            case = yaml.safe_load(f)
-        units = case.get("units") or {}
-        depth = float(units["D"] if "D" in units else case["run"]["depth"])
-        edge = length_in_m(case["ice"]["floe"]["left_edge"], depth)
-    except (OSError, KeyError, TypeError, ValueError) as e:
-        sys.exit(f"yield_events: {run}/case.yaml lacks the depth (units: D or run.depth) or ice.floe.left_edge "
-                 f"({e}); expected the folder of a coupled run")
-    start = (case.get("fluid", {}).get("wavemaker", {}) or {}).get("start_time", 0.0)
-    return depth, edge, start
+    """(D, g, floe's up-wave edge in m, wavemaker start in s) from the run's case.yaml."""
+    case = case_units.load_case(run, "yield_events")
+    where = f"{run}/case.yaml"
+    units = case.get("units") or {}
+    if "D" not in units and "depth" not in (case.get("run") or {}) or "left_edge" not in \
+            ((case.get("ice") or {}).get("floe") or {}):
+        sys.exit(f"yield_events: {where} lacks the depth (units: D or run.depth) or ice.floe.left_edge; "
+                 "expected the folder of a coupled run")
+    depth, gravity = case_units.depth_and_gravity(case, "yield_events", where)
+    edge = case_units.length_m(case["ice"]["floe"]["left_edge"], depth, "ice.floe.left_edge", "yield_events")
+    start = ((case.get("fluid") or {}).get("wavemaker") or {}).get("start_time", 0.0)
+    start_s = case_units.time_s(start, depth, gravity, "fluid.wavemaker.start_time", "yield_events")
+    return depth, gravity, edge, start_s
 
 
 def read_series(run):
@@ -127,22 +123,11 @@ def main():
     p.add_argument("--jump", type=float, default=0.05, help="rise of the largest plastic strain that counts")
     p.add_argument("--from", dest="t0", type=float, default=None, help="baseline start, sqrt(D/g)")
     a = p.parse_args()
-    depth, edge, start = read_case(a.run)
+    depth, gravity, edge, start_s = read_case(a.run)
     s = read_series(a.run)
-    unit = (depth / 9.81) ** 0.5
+    unit = (depth / gravity) ** 0.5
     s["t"] = s["t_s"] / unit
-    if a.t0 is not None:
-        t0 = a.t0
-    elif isinstance(start, str) and start.strip().endswith("sqrt(D/g)"):
-        t0 = float(start.split()[0])
-    elif isinstance(start, str) and start.strip().endswith(" s"):
-        t0 = float(start.split()[0]) / unit
-    else:
-        try:
-            t0 = float(start or 0.0) / unit  # seconds
-        except ValueError:
-            sys.exit(f"yield_events: fluid.wavemaker.start_time '{start}' in {a.run}/case.yaml: expected seconds, "
-                     "'N s' or 'N sqrt(D/g)'; give the baseline start with --from")
+    t0 = a.t0 if a.t0 is not None else start_s / unit
     t = s["t"]
     # The coupling's flexural instability shows first as a fast oscillation of the fluid force
     # on the floe (docs/validation-notes.md); slower than FAST_SPAN it is the wave's own load.

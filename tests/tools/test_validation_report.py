@@ -110,7 +110,41 @@ class ValidationReport(SyntheticRuns):
         self.assertEqual(self.row("case_b_no_separation")[11], "-")
 
     def test_legs_are_summed(self):
-        self.assertEqual(self.row("case_a")[13], "300 (2)")
+        self.assertEqual(self.row("case_a")[14], "300 (2)")
+
+    def test_the_incident_wave_before_the_yield_from_the_two_probes(self):
+        # D = 9.81 m: sqrt(D/g) = 1 s. Incident height 0.9 H, reflection 0.2 until the yield at
+        # t = 60; after it a much larger wave, which must not count.
+        sys.path.insert(0, TOOLS)
+        import wave_reflection
+        d, h, period = 9.81, 0.1 * 9.81, 6.0
+        omega = 2 * np.pi / period
+        k = wave_reflection.wave_number(omega, d, 9.81)
+        run = os.path.join(self.runs, "case_b_surface_strength")
+        os.makedirs(run)
+        with open(os.path.join(run, "case.yaml"), "w") as f:
+            f.write("units: {D: 9.81}\nfluid:\n  dx: 0.0125 D\n  tank: {length: 21 D}\n  wavemaker: {type: regular, "
+                    "height: 0.1 D, period: 6 sqrt(D/g), ramp_periods: 2, start_time: 5 sqrt(D/g)}\n"
+                    "  probes: [4 D, 7.5 D]\n")
+        with open(os.path.join(run, "summary.json"), "w") as f:
+            json.dump({"status": "completed", "depth_m": d, "fracture_length_over_D": None, "pieces": 1,
+                       "t_end_nd": 80.0}, f)
+        t = np.arange(0.0, 80.0, 0.02)
+        amp = np.where(t < 60.0, 0.45 * h, 2.0 * h)
+        eta = [amp * np.cos(omega * t - k * x) + 0.2 * amp * np.cos(omega * t + k * x) for x in (4 * d, 7.5 * d)]
+        with open(os.path.join(run, "timeseries.csv"), "w") as f:
+            f.write("t_s,max_plastic_strain,ice_max_principal_stress_along_m,fluid_eta_0_m,fluid_eta_1_m\n")
+            for r in zip(t, np.where(t < 60.0, 0.0, 0.2), np.full_like(t, 3.0), *eta):
+                f.write(",".join(repr(float(v)) for v in r) + "\n")
+        out = os.path.join(self.runs, "validation.md")
+        subprocess.run([sys.executable, REPORT, self.runs, "--out", out], check=True, capture_output=True)
+        with open(out) as f:
+            self.text = f.read()
+        start = 5 + 12 + 7.5 * d / wave_reflection.group_velocity(omega, d, 9.81)
+        periods = int((60.0 - start) // period)
+        self.assertEqual(self.row("case_b_surface_strength")[12],
+                         f"0.900 (0.900-0.900), 0.200; {periods} from {start:.3g}")
+        self.assertEqual(self.row("case_a")[12], "-")  # no probes in its case
 
     def test_run_in_progress_and_runs_missing(self):
         self.assertRegex(self.row("case_b")[-1],

@@ -115,6 +115,13 @@ class YieldEvents(unittest.TestCase):
         os.remove(os.path.join(self.run_dir, "case.yaml"))
         r = run_tool(self.run_dir)
         self.assertNotEqual(r.returncode, 0)
+        self.assertIn("case.yaml'; expected the folder of a run (its case.yaml)", r.stderr)
+
+    def test_a_case_without_the_floe_is_refused_by_name(self):
+        with open(os.path.join(self.run_dir, "case.yaml"), "w") as f:
+            f.write("units: {D: 9.81}\n")
+        r = run_tool(self.run_dir)
+        self.assertNotEqual(r.returncode, 0)
         self.assertIn("case.yaml lacks the depth (units: D or run.depth) or ice.floe.left_edge", r.stderr)
 
 

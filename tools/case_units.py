@@ -1,0 +1,60 @@
+"""A run's case.yaml and its quantities for the Python tools: lengths written as 'N D' or
+metres, times as 'N sqrt(D/g)', 'N s' or seconds, D and g from the case's units: section.
+Errors are SystemExit messages that name the tool, the file, the key and what was expected."""
+import os
+import sys
+
+import yaml
+
+
+def load_case(run, tool):
+    path = os.path.join(run, "case.yaml")
+    try:
+        with open(path) as f:
+            case = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as e:
+        sys.exit(f"{tool}: {e}; expected the folder of a run (its case.yaml)")
+    if not isinstance(case, dict):
+        sys.exit(f"{tool}: {path} is not a case file (expected a YAML mapping)")
+    return case
+
+
+def depth_and_gravity(case, tool, where="case.yaml"):
+    """(D in m, g in m/s^2): units.D (or run.depth) and units.g (9.81 if not given)."""
+    units = case.get("units") or {}
+    try:
+        depth = float(units["D"] if "D" in units else case["run"]["depth"])
+        gravity = float(units.get("g", 9.81))
+    except (KeyError, TypeError, ValueError) as e:
+        sys.exit(f"{tool}: {where} lacks the depth (units: D or run.depth) ({e}); expected the case of a run")
+    if not (depth > 0 and gravity > 0):
+        sys.exit(f"{tool}: {where}: depth {depth} m and g {gravity} m/s^2 must be positive")
+    return depth, gravity
+
+
+def length_m(value, depth, key, tool):
+    """'8 D' -> 8 depth; '3 m' or a bare number -> metres."""
+    try:
+        if isinstance(value, str):
+            v = value.strip()
+            if v.endswith("D"):
+                return float(v[:-1]) * depth
+            if v.endswith(" m"):
+                return float(v[:-2])
+        return float(value)
+    except (TypeError, ValueError):
+        sys.exit(f"{tool}: {key} = {value!r}: expected a length, 'N D' or metres")
+
+
+def time_s(value, depth, gravity, key, tool):
+    """'5 sqrt(D/g)' -> 5 sqrt(D/g) seconds; '2 s' or a bare number -> seconds."""
+    try:
+        if isinstance(value, str):
+            v = value.strip()
+            if v.endswith("sqrt(D/g)"):
+                return float(v[: -len("sqrt(D/g)")]) * (depth / gravity) ** 0.5
+            if v.endswith(" s"):
+                return float(v[:-2])
+        return float(value)
+    except (TypeError, ValueError):
+        sys.exit(f"{tool}: {key} = {value!r}: expected a time, 'N sqrt(D/g)', 'N s' or seconds")

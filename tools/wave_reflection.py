@@ -1,0 +1,167 @@
+#!/usr/bin/python3
+"""The incident and reflected regular wave at two probes of a run (the two-probe method of
+Goda & Suzuki 1976), period by period.
+
+  /usr/bin/python3 tools/wave_reflection.py RUN_DIR [--probes I,J] [--from T] [--to T]
+
+The wave at the probes is A_I cos(omega t - k x) + A_R cos(omega t + k x) at the wavemaker's
+frequency, k from the linear dispersion relation omega^2 = g k tanh(k D). Over each whole period
+from --from (default: when the full-height wave reaches the farther probe at the linear group
+velocity, after the ramp) the fundamental's complex amplitude at each probe gives A_I and A_R.
+The table shows the incident height 2 |A_I| against the case's height H, and the reflection
+coefficient K_R = |A_R| / |A_I|. In a tank whose piston reflects, what the floe reflects comes
+back as a second incident wave: the incident height drifts from H once that has happened.
+Times in sqrt(D/g). Run with Debian's /usr/bin/python3 (numpy, yaml).
+"""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+
+import case_units
+
+TOOL = "wave_reflection"
+SAMPLES_PER_PERIOD = 256
+MIN_SIN = 0.2  # |sin(k dl)| below this the two equations are nearly one (dl near a half wavelength)
+
+
+def wave_number(omega, depth, gravity):
+    """k with omega^2 = g k tanh(k D) (Newton, from the deep-water guess)."""
+    k = max(omega * omega / gravity, omega / math.sqrt(gravity * depth))
+    for _ in range(100):
+        t = math.tanh(k * depth)
+        f = gravity * k * t - omega * omega
+        df = gravity * (t + k * depth * (1.0 - t * t))
+        step = f / df
+        k -= step
+        if abs(step) < 1e-14 * k:
+            break
+    return k
+
+
+def group_velocity(omega, depth, gravity):
+    k = wave_number(omega, depth, gravity)
+    kd2 = 2.0 * k * depth
+    return 0.5 * (omega / k) * (1.0 + (kd2 / math.sinh(kd2) if kd2 < 700.0 else 0.0))
+
+
+def fundamental(t, eta, t0, period):
+    """Complex amplitude B of eta over [t0, t0 + period], eta ~ Re(B exp(i omega t))."""
+    ts = t0 + period * np.arange(SAMPLES_PER_PERIOD) / SAMPLES_PER_PERIOD
+    e = np.interp(ts, t, eta)
+    return 2.0 / SAMPLES_PER_PERIOD * np.sum(e * np.exp(-2j * np.pi * ts / period))
+
+
+def separate(b1, b2, x1, x2, k):
+    """(A_I, A_R) from B_p = A_I exp(-i k x_p) + A_R exp(i k x_p) at the two probes."""
+    det = 2j * math.sin(k * (x2 - x1))
+    a_inc = (b1 * np.exp(1j * k * x2) - b2 * np.exp(1j * k * x1)) / det
+    a_ref = (b2 * np.exp(-1j * k * x1) - b1 * np.exp(-1j * k * x2)) / det
+    return a_inc, a_ref
+
+
+def read_wave(run, probes):
+    """The case's regular wave and the two probes: a dict of SI values."""
+    case = case_units.load_case(run, TOOL)
+    where = f"{run}/case.yaml"
+    depth, gravity = case_units.depth_and_gravity(case, TOOL, where)
+    fluid = case.get("fluid") or {}
+    wm = fluid.get("wavemaker") or {}
+    if wm.get("type") != "regular":
+        sys.exit(f"{TOOL}: {where}: fluid.wavemaker.type is {wm.get('type')!r}; expected a regular-wave case "
+                 "(the two-probe separation works at one frequency)")
+    xs = fluid.get("probes") or []
+    i, j = probes
+    if not (0 <= i < len(xs) and 0 <= j < len(xs) and i != j):
+        sys.exit(f"{TOOL}: {where} has {len(xs)} probe(s) in fluid.probes; --probes {i},{j} needs two different "
+                 "ones of them")
+    w = {"depth": depth, "gravity": gravity,
+         "height": case_units.length_m(wm.get("height"), depth, "fluid.wavemaker.height", TOOL),
+         "period": case_units.time_s(wm.get("period"), depth, gravity, "fluid.wavemaker.period", TOOL),
+         "start": case_units.time_s(wm.get("start_time", 0.0), depth, gravity, "fluid.wavemaker.start_time", TOOL),
+         "ramp": float(wm.get("ramp_periods", 0.0)),
+         "x": (case_units.length_m(xs[i], depth, f"fluid.probes[{i}]", TOOL),
+               case_units.length_m(xs[j], depth, f"fluid.probes[{j}]", TOOL)),
+         "columns": (f"fluid_eta_{i}_m", f"fluid_eta_{j}_m")}
+    omega = 2.0 * math.pi / w["period"]
+    w["k"] = wave_number(omega, depth, gravity)
+    w["cg"] = group_velocity(omega, depth, gravity)
+    return w
+
+
+def read_series(run, columns):
+    path = os.path.join(run, "timeseries.csv")
+    try:
+        with open(path) as f:
+            names = f.readline().strip().split(",")
+    except OSError as e:
+        sys.exit(f"{TOOL}: {e}; expected RUN_DIR/timeseries.csv")
+    missing = [c for c in ("t_s",) + tuple(columns) if c not in names]
+    if missing:
+        sys.exit(f"{TOOL}: {path} has no column {', '.join(missing)}; expected the time series of a run "
+                 "with those probes")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2, usecols=[names.index(c) for c in
+                                                                         ("t_s",) + tuple(columns)])
+    return data[:, 0], data[:, 1], data[:, 2]
+
+
+def periods(run, probes=(0, 1), t_from=None, t_to=None):
+    """The wave and [(t0_s, H_I_m, K_R)] for each whole period of the window."""
+    w = read_wave(run, probes)
+    x1, x2 = w["x"]
+    s = math.sin(w["k"] * (x2 - x1))
+    if abs(s) < MIN_SIN:
+        sys.exit(f"{TOOL}: the probes at {x1 / w['depth']:.4g} D and {x2 / w['depth']:.4g} D are "
+                 f"{abs(x2 - x1) * w['k'] / (2 * math.pi):.3g} wavelengths apart (|sin k dl| = {abs(s):.2f}); the "
+                 f"separation needs a spacing away from a whole number of half wavelengths (|sin k dl| >= {MIN_SIN})")
+    t, e1, e2 = read_series(run, w["columns"])
+    unit = math.sqrt(w["depth"] / w["gravity"])
+    T = w["period"]
+    start = w["start"] + w["ramp"] * T + max(x1, x2) / w["cg"] if t_from is None else t_from * unit
+    stop = t[-1] if t_to is None else min(t_to * unit, t[-1])
+    rows = []
+    t0 = start
+    while t0 + T <= stop + 1e-12 * T:
+        a_inc, a_ref = separate(fundamental(t, e1, t0, T), fundamental(t, e2, t0, T), x1, x2, w["k"])
+        rows.append((t0, 2.0 * abs(a_inc), abs(a_ref) / abs(a_inc) if abs(a_inc) > 0 else float("nan")))
+        t0 += T
+    return w, start, stop, rows
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("run")
+    p.add_argument("--probes", default="0,1", help="the two probes' indices in fluid.probes")
+    p.add_argument("--from", dest="t_from", type=float, default=None, help="window start, sqrt(D/g)")
+    p.add_argument("--to", dest="t_to", type=float, default=None, help="window end, sqrt(D/g)")
+    a = p.parse_args()
+    try:
+        probes = tuple(int(v) for v in a.probes.split(","))
+        if len(probes) != 2:
+            raise ValueError
+    except ValueError:
+        sys.exit(f"{TOOL}: --probes {a.probes!r}: expected two indices, e.g. 0,1")
+    w, start, stop, rows = periods(a.run, probes, a.t_from, a.t_to)
+    unit = math.sqrt(w["depth"] / w["gravity"])
+    D = w["depth"]
+    lam = 2 * math.pi / w["k"]
+    print(f"{a.run}: regular wave H = {w['height'] / D:.4g} D, T = {w['period'] / unit:.4g} sqrt(D/g), "
+          f"wavelength {lam / D:.4g} D; probes at {w['x'][0] / D:.4g} D and {w['x'][1] / D:.4g} D "
+          f"({abs(w['x'][1] - w['x'][0]) / lam:.3g} wavelengths apart)")
+    if not rows:
+        sys.exit(f"{TOOL}: the window t = {start / unit:.2f} to {stop / unit:.2f} sqrt(D/g) holds no whole period "
+                 f"({w['period'] / unit:.3g}); the run has not reached it (give --from/--to)")
+    print(" period from t   incident H / H   K_R")
+    for t0, h_inc, kr in rows:
+        print(f"{t0 / unit:14.2f} {h_inc / w['height']:16.3f} {kr:6.3f}")
+    h = np.array([r[1] for r in rows])
+    kr = np.array([r[2] for r in rows])
+    print(f"mean over {len(rows)} period(s) from t = {start / unit:.2f}: incident H / H = "
+          f"{h.mean() / w['height']:.3f}, K_R = {kr.mean():.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
