@@ -352,6 +352,20 @@ def fmt(v, digits=4):
     return "-" if v is None else f"{v:.{digits}g}"
 
 
+def fracture_length(summary, d):
+    """(fracture length / D, its kind): to the first piece boundary, else to the breaking point
+    (the largest accumulated plastic strain once past 0.1), which is what the paper measures to
+    (Section 5.1.2: the strain 'is a good indicator for the breaking point'). The summary's
+    breaking point where the run wrote one, else the last snapshot's (runs before it)."""
+    fl = summary.get("fracture_length_over_D")
+    if fl is not None:
+        return fl, ""
+    bp = summary.get("breaking_point_over_D")
+    if bp is None and d.get("crack"):
+        bp = d["crack"][1]
+    return (bp, " (crack)") if bp is not None else (None, "")
+
+
 def regular_row(name, d):
     base = base_case(name)
     exp, pap = EXPERIMENT.get(base), PAPER.get(name)
@@ -359,12 +373,12 @@ def regular_row(name, d):
     if s is None:
         return (f"| {name} | | | missing | {fmt(exp)} | | {fmt(pap)} | | | {yield_text(d, exp)} | "
                 f"{incident_text(d)} | | | {progress_text(d) or 'not run'} |")
-    fl = s.get("fracture_length_over_D")
+    fl, kind = fracture_length(s, d)
     e1 = f"{abs(fl - exp) / exp:.1%}" if fl is not None and exp else "-"
     e2 = f"{abs(fl - pap) / pap:.1%}" if fl is not None and pap else "-"
     dx_text = f"D/{1 / d['dx_over_D']:.0f}" if d.get("dx_over_D") else "?"
     tank_text = f"{d['tank_over_D']:g} D" if d.get("tank_over_D") else "?"
-    return (f"| {name} | {dx_text} | {tank_text} | {fmt(fl)} | {fmt(exp)} | {e1} | {fmt(pap)} | {e2} | "
+    return (f"| {name} | {dx_text} | {tank_text} | {fmt(fl)}{kind} | {fmt(exp)} | {e1} | {fmt(pap)} | {e2} | "
             f"{fmt(first_fracture_time(s))} | {yield_text(d, exp)} | {incident_text(d)} | "
             f"{s.get('pieces')} | {fmt(d.get('wall_seconds'), 6)} ({d.get('legs')}) | {status_text(s)} |")
 
@@ -386,7 +400,7 @@ def main():
              "tank column tells the paper's 60 D tank from the reduced profile of tools/run_paper_validation.sh. "
              "What the runs show, and what to run next: docs/validation-notes.md.", "",
              "## Fracture length, regular waves (Section 5.1.2, Table 2)", "",
-             "| case | dx | tank | fracture length / D | experiment | error vs exp. | paper | error vs paper "
+             "| case | dx | tank | fracture length / D (crack: to the breaking point, pieces not apart yet) | experiment | error vs exp. | paper | error vs paper "
              "| first fracture t / sqrt(D/g) | first yield (eps_p > 0): x / D (error vs exp.) at t / sqrt(D/g); each site past eps_p 0.1 "
              "| peak tension before the yield: x / D (error vs exp.), sxx at t / sqrt(D/g) "
              "| largest plastic strain, last snapshot: x / D (error vs exp.), eps_p at t / sqrt(D/g) "

@@ -112,6 +112,26 @@ class ValidationReport(SyntheticRuns):
     def test_legs_are_summed(self):
         self.assertEqual(self.row("case_a")[14], "300 (2)")
 
+    def rerun(self):
+        out = os.path.join(self.runs, "validation.md")
+        subprocess.run([sys.executable, REPORT, self.runs, "--out", out], check=True, capture_output=True)
+        with open(out) as f:
+            self.text = f.read()
+
+    def test_without_a_piece_boundary_the_fracture_length_is_to_the_breaking_point(self):
+        with open(os.path.join(self.runs, "case_b_no_separation", "summary.json"), "w") as f:
+            json.dump({"status": "completed", "depth_m": 0.4, "fracture_length_over_D": None, "pieces": 1,
+                       "t_end_nd": 60.0, "breaking_point_over_D": 0.92}, f)
+        # case_a without its piece boundary: the largest strain of its last snapshot, 1.75 D.
+        with open(os.path.join(self.runs, "case_a", "summary.json"), "w") as f:
+            json.dump({"status": "completed", "depth_m": 0.4, "fracture_length_over_D": None, "pieces": 1,
+                       "t_end_nd": 60.0}, f)
+        self.rerun()
+        r = self.row("case_b_no_separation")
+        self.assertEqual((r[3], r[5]), ("0.92 (crack)", "5.1%"))
+        r = self.row("case_a")
+        self.assertEqual((r[3], r[5], r[7]), ("1.75 (crack)", "7.7%", "11.6%"))
+
     def test_the_incident_wave_before_the_yield_from_the_two_probes(self):
         # D = 9.81 m: sqrt(D/g) = 1 s. Incident height 0.9 H, reflection 0.2 until the yield at
         # t = 60; after it a much larger wave, which must not count.
