@@ -9,7 +9,8 @@
 #          wavelengths of case A), a 5 D sponge from 16 D, a 2-period ramp for the regular waves,
 #          and each run ended 3 sqrt(D/g) after its first fracture. Measured in session 8: 69 ms
 #          per macro step for case B (~4 h to t = 60, 2.2 h to the first full-height wave at
-#          the floe), ~1.8 h per solitary case; case A and the focused groups take 3.3-4 h. A
+#          the floe); case A and the focused groups take 3.3-4 h; a solitary case (16 D tank) about
+#          1.5-1.9 h (`floecoupler check`, session 11). A
 #          session here is 3 h and its run folders do not survive it, so the report's archive
 #          (docs/validation-runs) is what carries a run's numbers to the next session.
 #          (Session 4's case A ran in an 18 D tank, its sponge 1.25 D behind the floe; the
@@ -65,7 +66,15 @@ reduced_sets() {  # run name -> the reduced profile's --set arguments
   case $base in
     case_*) common+=(--set "fluid.wavemaker.ramp_periods=2" --set "run.t_end=60 sqrt(D/g)"
                      --set "fluid.probes=[4 D, 7.5 D]") ;;
-    solitary_*) common+=(--set "run.t_end=25 sqrt(D/g)" --set "fluid.probes=[4 D, 7.5 D]") ;;
+    # Goring's crest passes x at t = start + (3.8 D / K + x) / c, K = sqrt(3H / 4D), c = sqrt(g (D + H)):
+    # it leaves the floe's far end (11.75 D) at t = 26.5, 24.0 and 22.3 for H = 0.15, 0.225 and
+    # 0.3 D; each run goes on 5 sqrt(D/g) beyond. Nothing comes back from down-wave before that,
+    # so the tank ends 4.25 D behind the floe, the sponge in its last 3.5 D (24% fewer particles).
+    solitary_*) local end=28
+                case $base in solitary_h015) end=32 ;; solitary_h0225) end=29 ;; esac
+                common+=(--set "run.t_end=$end sqrt(D/g)" --set "fluid.probes=[4 D, 7.5 D]"
+                         --set "fluid.tank.length=16 D" --set "fluid.water.length=16 D"
+                         --set "fluid.sponge.length=3.5 D") ;;
     focused_*) common+=(--set "fluid.wavemaker.x_focus=10 D" --set "fluid.wavemaker.t_focus=41 sqrt(D/g)"
                         --set "run.t_end=51 sqrt(D/g)" --set "fluid.probes=[5 D, 10 D]") ;;
   esac
