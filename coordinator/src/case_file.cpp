@@ -80,6 +80,7 @@ RunSettings read_run(const config::Section& root) {
   r.ice_only_substeps = run.integer("ice_only_substeps", 20);
   if (r.ice_only_substeps < 1) run.fail("ice_only_substeps", "expected a positive integer");
   r.depth_m = run.non_negative("depth", root.depth_unit());  // default: units.D
+  r.gravity = root.gravity_unit();
   r.stop_after_fracture_s = run.non_negative("stop_after_fracture", 0.0);
   r.stop_at_plastic_strain = run.non_negative("stop_at_plastic_strain", 0.0);
   const long hb = run.integer("heartbeat_ms", 500);

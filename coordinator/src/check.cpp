@@ -100,7 +100,7 @@ int check_case(const std::string& file, const std::vector<std::string>& override
     }
     if (ice && fluid) print_beam_estimate(c, out);
     out << "  t_end         " << c.run.t_end_s << " s";
-    if (c.run.depth_m > 0) out << " (" << c.run.t_end_s * std::sqrt(9.81 / c.run.depth_m) << " sqrt(D/g))";
+    if (c.run.depth_m > 0) out << " (" << c.run.t_end_s / c.run.time_unit_s() << " sqrt(D/g))";
     out << "\n  macro steps   about " << std::ceil(steps) << " (the fluid bound changes with the flow)\n";
     // Cost model: particle-steps per second on this project's 2-core VM, measured in the reduced
     // paper runs at D/80 (133,200 fluid particles: 69 ms per macro step in-process, the run alone

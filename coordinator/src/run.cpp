@@ -255,7 +255,7 @@ void Run::record_row() {
                              state_.dt_fluid, state_.dt_ice, peers_.fluid ? state_.fluid.dt_bound() : 0.0,
                              peers_.ice ? state_.ice.dt_bound() : 0.0,
                              frozen_force_bound(state_, peers_, case_.run)};
-  if (case_.run.depth_m > 0) row.insert(row.begin() + 1, state_.time_s * std::sqrt(9.81 / case_.run.depth_m));
+  if (case_.run.depth_m > 0) row.insert(row.begin() + 1, state_.time_s / case_.run.time_unit_s());
   if (peers_.ice) {
     row.push_back(static_cast<double>(breakup_.pieces_across()));
     row.push_back(static_cast<double>(state_.ice.broken_bonds()));
@@ -418,7 +418,7 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   if (!ended_by_.empty()) j.set("ended", Json::string(ended_by_));
   if (case_.run.depth_m > 0) {
     j.set("depth_m", Json::number(case_.run.depth_m));
-    j.set("t_end_nd", Json::number(state_.time_s * std::sqrt(9.81 / case_.run.depth_m)));
+    j.set("t_end_nd", Json::number(state_.time_s / case_.run.time_unit_s()));
   }
   j.set("macro_steps", Json::integer(static_cast<long long>(state_.macro_step)));
   j.set("ice_substeps", Json::integer(static_cast<long long>(state_.ice_substeps_total)));
@@ -504,11 +504,11 @@ void Run::write_fracture_events(const std::vector<FractureEvent>& events, bool f
   if (events.empty() && !fresh) return;
   std::ofstream f(out_ / "fracture_events.csv", fresh ? std::ios::trunc : std::ios::app);
   if (fresh) f << "t_s,t_nd,x_m,along_m,along_over_D\n";
-  const double depth = case_.run.depth_m;
+  const double depth = case_.run.depth_m, unit = case_.run.time_unit_s();
   char line[200];
   for (const auto& e : events) {
     std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g\n", e.t_s,
-                  depth > 0 ? e.t_s * std::sqrt(9.81 / depth) : NAN, e.x_m, e.along_m, depth > 0 ? e.along_m / depth : NAN);
+                  depth > 0 ? e.t_s / unit : NAN, e.x_m, e.along_m, depth > 0 ? e.along_m / depth : NAN);
     f << line;
   }
 }

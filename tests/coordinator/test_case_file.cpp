@@ -1,6 +1,8 @@
 // Case files: bad input is refused with one line naming the file, the key and what was expected.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "floe/coordinator/case_file.hpp"
 
 using floe::config::CaseError;
@@ -75,4 +77,14 @@ TEST(CaseFile, OverridesApplyAndChangeTheHash) {
   EXPECT_TRUE(a.has_fluid && a.has_ice);
   EXPECT_THROW(load_case(file, {"run.t_end"}), CaseError);
   EXPECT_THROW(load_case("/nonexistent/case.yaml", {}), CaseError);
+}
+
+TEST(CaseFile, NondimensionalTimeUsesTheCasesOwnUnits) {
+  // The outputs' sqrt(D/g) is the one the case's times were written in: units.D and units.g.
+  const auto c = load_case_text("units: {D: 0.4, g: 1.0}\nrun: {t_end: 3 sqrt(D/g)}\n" + kFluid, "c.yaml");
+  EXPECT_DOUBLE_EQ(c.run.time_unit_s(), std::sqrt(0.4));
+  EXPECT_DOUBLE_EQ(c.run.t_end_s / c.run.time_unit_s(), 3.0);
+  const auto earth = load_case_text("units: {D: 0.4}\nrun: {t_end: 1}\n" + kFluid, "e.yaml");
+  EXPECT_DOUBLE_EQ(earth.run.time_unit_s(), std::sqrt(0.4 / 9.81));
+  EXPECT_EQ(load_case_text("run: {t_end: 1}\n" + kFluid, "none.yaml").run.time_unit_s(), 0.0);
 }

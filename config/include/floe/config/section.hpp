@@ -62,6 +62,8 @@ class Section {
   const std::string& file() const { return state_->file; }
   // units.D of the case (0 when it states none).
   double depth_unit() const { return state_->depth; }
+  // units.g of the case (9.81 when it states none): with D, the time unit sqrt(D/g).
+  double gravity_unit() const { return state_->gravity; }
   const YAML::Node& node() const { return node_; }
 
  private:

@@ -2,6 +2,7 @@
 // A case file as the coordinator reads it: the `run:` section (time, outputs, schedule,
 // services) is the coordinator's; `fluid:` and `ice:` belong to the solvers, which parse
 // them from the same text (validated here first, so bad input fails before any process).
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -41,6 +42,9 @@ struct RunSettings {
   double subiteration_tolerance = 1e-3;
   long ice_only_substeps = 20;      // sub-steps per macro step when there is no fluid
   double depth_m = 0.0;             // water depth D for nondimensional outputs (0: none)
+  double gravity = 9.81;            // units.g: the outputs' time unit is sqrt(D/g), as the case's
+  // sqrt(D/g) in s, the time unit of the nondimensional outputs (0 without a depth).
+  double time_unit_s() const { return depth_m > 0 ? std::sqrt(depth_m / gravity) : 0.0; }
   double stop_after_fracture_s = 0.0;  // end the run this long after the first fracture (0: off)
   double stop_at_plastic_strain = 0.0;  // end it once the floe's largest eps_p reaches this (0: off)
   std::uint32_t heartbeat_ms = 500;
