@@ -20,7 +20,7 @@ import sys
 
 import numpy as np
 
-import case_units
+import run_folder
 
 TOOL = "wave_reflection"
 SAMPLES_PER_PERIOD = 256
@@ -64,9 +64,9 @@ def separate(b1, b2, x1, x2, k):
 
 def read_wave(run, probes):
     """The case's regular wave and the two probes: a dict of SI values."""
-    case = case_units.load_case(run, TOOL)
+    case = run_folder.load_case(run, TOOL)
     where = f"{run}/case.yaml"
-    depth, gravity = case_units.depth_and_gravity(case, TOOL, where)
+    depth, gravity = run_folder.depth_and_gravity(case, TOOL, where)
     fluid = case.get("fluid") or {}
     wm = fluid.get("wavemaker") or {}
     if wm.get("type") != "regular":
@@ -78,12 +78,12 @@ def read_wave(run, probes):
         sys.exit(f"{TOOL}: {where} has {len(xs)} probe(s) in fluid.probes; --probes {i},{j} needs two different "
                  "ones of them")
     w = {"depth": depth, "gravity": gravity,
-         "height": case_units.length_m(wm.get("height"), depth, "fluid.wavemaker.height", TOOL),
-         "period": case_units.time_s(wm.get("period"), depth, gravity, "fluid.wavemaker.period", TOOL),
-         "start": case_units.time_s(wm.get("start_time", 0.0), depth, gravity, "fluid.wavemaker.start_time", TOOL),
+         "height": run_folder.length_m(wm.get("height"), depth, "fluid.wavemaker.height", TOOL),
+         "period": run_folder.time_s(wm.get("period"), depth, gravity, "fluid.wavemaker.period", TOOL),
+         "start": run_folder.time_s(wm.get("start_time", 0.0), depth, gravity, "fluid.wavemaker.start_time", TOOL),
          "ramp": float(wm.get("ramp_periods", 0.0)),
-         "x": (case_units.length_m(xs[i], depth, f"fluid.probes[{i}]", TOOL),
-               case_units.length_m(xs[j], depth, f"fluid.probes[{j}]", TOOL)),
+         "x": (run_folder.length_m(xs[i], depth, f"fluid.probes[{i}]", TOOL),
+               run_folder.length_m(xs[j], depth, f"fluid.probes[{j}]", TOOL)),
          "columns": (f"fluid_eta_{i}_m", f"fluid_eta_{j}_m")}
     omega = 2.0 * math.pi / w["period"]
     w["k"] = wave_number(omega, depth, gravity)
@@ -92,19 +92,8 @@ def read_wave(run, probes):
 
 
 def read_series(run, columns):
-    path = os.path.join(run, "timeseries.csv")
-    try:
-        with open(path) as f:
-            names = f.readline().strip().split(",")
-    except OSError as e:
-        sys.exit(f"{TOOL}: {e}; expected RUN_DIR/timeseries.csv")
-    missing = [c for c in ("t_s",) + tuple(columns) if c not in names]
-    if missing:
-        sys.exit(f"{TOOL}: {path} has no column {', '.join(missing)}; expected the time series of a run "
-                 "with those probes")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2, usecols=[names.index(c) for c in
-                                                                         ("t_s",) + tuple(columns)])
-    return data[:, 0], data[:, 1], data[:, 2]
+    s = run_folder.read_series(run, ("t_s",) + tuple(columns), TOOL, "the time series of a run with those probes")
+    return s["t_s"], s[columns[0]], s[columns[1]]
 
 
 def periods(run, probes=(0, 1), t_from=None, t_to=None):

@@ -26,7 +26,7 @@ import sys
 
 import numpy as np
 
-import case_units
+import run_folder
 
 NEEDED = ["t_s", "max_plastic_strain", "force_x_N", "force_y_N", "fluid_ice_gap_min_over_dx", "fluid_near_ice_fluid_pressure_max_Pa",
           "fluid_dummy_pressure_max_Pa", "ice_max_principal_stress_Pa", "ice_max_principal_stress_x_m"]
@@ -37,33 +37,23 @@ FAST_SPAN = 0.05  # sqrt(D/g): force oscillations faster than about 20 per sqrt(
 
 def read_case(run):
     """(D, g, floe's up-wave edge in m, wavemaker start in s) from the run's case.yaml."""
-    case = case_units.load_case(run, "yield_events")
+    case = run_folder.load_case(run, "yield_events")
     where = f"{run}/case.yaml"
     units = case.get("units") or {}
     if "D" not in units and "depth" not in (case.get("run") or {}) or "left_edge" not in \
             ((case.get("ice") or {}).get("floe") or {}):
         sys.exit(f"yield_events: {where} lacks the depth (units: D or run.depth) or ice.floe.left_edge; "
                  "expected the folder of a coupled run")
-    depth, gravity = case_units.depth_and_gravity(case, "yield_events", where)
-    edge = case_units.length_m(case["ice"]["floe"]["left_edge"], depth, "ice.floe.left_edge", "yield_events")
+    depth, gravity = run_folder.depth_and_gravity(case, "yield_events", where)
+    edge = run_folder.length_m(case["ice"]["floe"]["left_edge"], depth, "ice.floe.left_edge", "yield_events")
     start = ((case.get("fluid") or {}).get("wavemaker") or {}).get("start_time", 0.0)
-    start_s = case_units.time_s(start, depth, gravity, "fluid.wavemaker.start_time", "yield_events")
+    start_s = run_folder.time_s(start, depth, gravity, "fluid.wavemaker.start_time", "yield_events")
     return depth, gravity, edge, start_s
 
 
 def read_series(run):
-    path = os.path.join(run, "timeseries.csv")
-    try:
-        with open(path) as f:
-            names = f.readline().strip().split(",")
-    except OSError as e:
-        sys.exit(f"yield_events: {e}; expected RUN_DIR/timeseries.csv")
-    missing = [n for n in NEEDED if n not in names]
-    if missing:
-        sys.exit(f"yield_events: {path} has no column {', '.join(missing)}; "
-                 "expected the time series of a coupled run with the per-step interface and stress diagnostics")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    return {n: data[:, k] for k, n in enumerate(names)}
+    return run_folder.read_series(run, NEEDED, "yield_events", "the time series of a coupled run with the per-step "
+                                  "interface and stress diagnostics")
 
 
 def high_pass(values, t, span):

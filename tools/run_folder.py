@@ -1,10 +1,28 @@
-"""A run's case.yaml and its quantities for the Python tools: lengths written as 'N D' or
-metres, times as 'N sqrt(D/g)', 'N s' or seconds, D and g from the case's units: section.
-Errors are SystemExit messages that name the tool, the file, the key and what was expected."""
+"""A run's output folder for the Python tools: its case.yaml and the case's quantities (lengths
+written as 'N D' or metres, times as 'N sqrt(D/g)', 'N s' or seconds, D and g from the case's
+units: section), and columns of its timeseries.csv. Errors are SystemExit messages that name the
+tool, the file, the key or column and what was expected."""
 import os
 import sys
 
+import numpy as np
 import yaml
+
+
+def read_series(run, needed, tool, expected):
+    """{column: array} of every column of RUN/timeseries.csv; exits naming those of `needed` it
+    lacks and what was `expected`."""
+    path = os.path.join(run, "timeseries.csv")
+    try:
+        with open(path) as f:
+            names = f.readline().strip().split(",")
+    except OSError as e:
+        sys.exit(f"{tool}: {e}; expected RUN_DIR/timeseries.csv")
+    missing = [n for n in needed if n not in names]
+    if missing:
+        sys.exit(f"{tool}: {path} has no column {', '.join(missing)}; expected {expected}")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {n: data[:, k] for k, n in enumerate(names)}
 
 
 def load_case(run, tool):
