@@ -15,7 +15,6 @@ Times in sqrt(D/g). Run with Debian's /usr/bin/python3 (numpy, yaml).
 """
 import argparse
 import math
-import os
 import sys
 
 import numpy as np

@@ -21,7 +21,6 @@ lack them).
 Run with Debian's /usr/bin/python3 (numpy, yaml).
 """
 import argparse
-import os
 import sys
 
 import numpy as np
@@ -39,9 +38,7 @@ def read_case(run):
     """(D, g, floe's up-wave edge in m, wavemaker start in s) from the run's case.yaml."""
     case = run_folder.load_case(run, "yield_events")
     where = f"{run}/case.yaml"
-    units = case.get("units") or {}
-    if "D" not in units and "depth" not in (case.get("run") or {}) or "left_edge" not in \
-            ((case.get("ice") or {}).get("floe") or {}):
+    if "left_edge" not in ((case.get("ice") or {}).get("floe") or {}):  # the depth: depth_and_gravity
         sys.exit(f"yield_events: {where} lacks the depth (units: D or run.depth) or ice.floe.left_edge; "
                  "expected the folder of a coupled run")
     depth, gravity = run_folder.depth_and_gravity(case, "yield_events", where)

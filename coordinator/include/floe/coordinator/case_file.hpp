@@ -42,7 +42,7 @@ struct RunSettings {
   double subiteration_tolerance = 1e-3;
   long ice_only_substeps = 20;      // sub-steps per macro step when there is no fluid
   double depth_m = 0.0;             // water depth D for nondimensional outputs (0: none)
-  double gravity = 9.81;            // units.g: the outputs' time unit is sqrt(D/g), as the case's
+  double gravity = 9.81;            // units.g, the g of the case's own sqrt(D/g)
   // sqrt(D/g) in s, the time unit of the nondimensional outputs (0 without a depth).
   double time_unit_s() const { return depth_m > 0 ? std::sqrt(depth_m / gravity) : 0.0; }
   double stop_after_fracture_s = 0.0;  // end the run this long after the first fracture (0: off)
