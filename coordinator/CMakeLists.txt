@@ -3,6 +3,7 @@ add_library(floe_coordinator
   src/breakup.cpp
   src/case_file.cpp
   src/check.cpp
+  src/crack_tracker.cpp
   src/checkpoint_state.cpp
   src/keygen.cpp
   src/interrupt.cpp

@@ -6,6 +6,7 @@ add_library(floe_ice
   src/constitutive.cpp
   src/bonds.cpp
   src/separation.cpp
+  src/crack_sites.cpp
   src/parse_ice_section.cpp
   src/ice_solver.cpp
   src/reference_configuration.cpp

@@ -39,7 +39,8 @@ SOLITARY = (("solitary_h015", 0.15), ("solitary_h0225", 0.225), ("solitary_h030"
 FOCUSED = (("focused_a005", 0.05), ("focused_a0075", 0.075), ("focused_a010", 0.1))
 SUMMARY_KEYS = ("status", "depth_m", "fracture_length_over_D", "pieces", "piece_lengths_m",
                 "fracture_events", "t_end_nd", "wall_seconds", "fragments", "max_plastic_strain",
-                "breaking_point_over_D")
+                "breaking_point_over_D", "t_end_s", "cracks", "through_cracks", "pieces_by_cracks",
+                "piece_lengths_by_cracks_m", "crack_fracture_length_over_D")
 
 
 def base_case(name):
@@ -153,8 +154,30 @@ def first_fracture_time(summary):
     if not events:
         return None
     t = min(e["t_s"] for e in events)
+    if summary.get("t_end_nd") and summary.get("t_end_s"):  # the case's own sqrt(D/g), units.g included
+        return t * summary["t_end_nd"] / summary["t_end_s"]
     d = summary.get("depth_m")
     return t / (d / 9.81) ** 0.5 if d else None
+
+
+def pieces_text(summary):
+    """The pieces the separation test (Eq. 40) has parted, and, where the run wrote them, the
+    pieces its cracks through the thickness make by the paper's strain indicator (0.1)."""
+    by_cracks = summary.get("pieces_by_cracks")
+    return f"{summary.get('pieces')}" + (f" ({by_cracks} by cracks)" if by_cracks is not None else "")
+
+
+def first_piece_length(summary):
+    """(length / D of the up-wave piece, its kind): parted by the separation test, else cut off
+    by the first crack through the thickness (" (crack)"); (None, "") while the floe is whole."""
+    depth = summary.get("depth_m") or 0.4
+    parted = summary.get("piece_lengths_m") or []
+    if len(parted) >= 2:
+        return parted[0] / depth, ""
+    by_cracks = summary.get("piece_lengths_by_cracks_m") or []
+    if len(by_cracks) >= 2:
+        return by_cracks[0] / depth, " (crack)"
+    return None, ""
 
 
 def ice_snapshots(runs, name):
@@ -268,12 +291,17 @@ def yield_text(digest, experiment):
         cells.append(f"{x:.3g}{err(x)}, {sxx / 1e3:.3g} kPa at {fmt(t, 3)}")
     else:
         cells.append("-")
-    if digest and digest.get("crack"):
-        t, x, e = digest["crack"]
-        cells.append(f"{x:.3g}{err(x)}, {e:.3g} at {fmt(t, 3)}")
-    else:
-        cells.append("-")
+    cells.append(crack_text(digest, experiment))
     return " | ".join(cells)
+
+
+def crack_text(digest, experiment=None):
+    """Where the last snapshot's plastic strain is largest, once past 0.1: 'x / D (error), eps_p at t'."""
+    if not (digest and digest.get("crack")):
+        return "-"
+    t, x, e = digest["crack"]
+    err = f" ({abs(x - experiment) / experiment:.0%})" if experiment else ""
+    return f"{x:.3g}{err}, {e:.3g} at {fmt(t, 3)}"
 
 
 def digest(runs, name):
@@ -380,7 +408,7 @@ def regular_row(name, d):
     tank_text = f"{d['tank_over_D']:g} D" if d.get("tank_over_D") else "?"
     return (f"| {name} | {dx_text} | {tank_text} | {fmt(fl)}{kind} | {fmt(exp)} | {e1} | {fmt(pap)} | {e2} | "
             f"{fmt(first_fracture_time(s))} | {yield_text(d, exp)} | {incident_text(d)} | "
-            f"{s.get('pieces')} | {fmt(d.get('wall_seconds'), 6)} ({d.get('legs')}) | {status_text(s)} |")
+            f"{pieces_text(s)} | {fmt(d.get('wall_seconds'), 6)} ({d.get('legs')}) | {status_text(s)} |")
 
 
 def main():
@@ -415,21 +443,22 @@ def main():
               "yield. The piston reflects: what the floe sends back returns as incident wave, so a height ratio "
               "away from 1 says the floe did not see the case's wave."]
     lines += ["", "## Solitary waves: first piece length (Section 5.2, Fig. 19)", "",
-              "| H / D | pieces | first piece length / D | status |", "|---|---|---|---|"]
+              "| H / D | pieces (by cracks through the thickness) | first piece length / D (crack: cut off by a crack, "
+              "pieces not apart yet) | largest plastic strain, last snapshot: x / D, eps_p at t / sqrt(D/g) | status |",
+              "|---|---|---|---|---|"]
     for name, h in SOLITARY:
         s = (best[name] or {}).get("summary")
         if s is None:
-            lines.append(f"| {h} | | missing | {progress_text(best[name]) or 'not run'} |")
+            lines.append(f"| {h} | | missing | | {progress_text(best[name]) or 'not run'} |")
             continue
-        lengths = s.get("piece_lengths_m") or []
-        depth = s.get("depth_m") or 0.4
-        lines.append(f"| {h} | {s.get('pieces')} | {fmt(lengths[0] / depth if lengths else None)} | {s.get('status')} |")
+        lf, kind = first_piece_length(s)
+        lines.append(f"| {h} | {pieces_text(s)} | {fmt(lf)}{kind} | {crack_text(best[name])} | {status_text(s)} |")
     lines += ["", "## Focused wave groups: piece count (Section 5.3, Fig. 22)", "",
-              "| A_f / D | pieces | status |", "|---|---|---|"]
+              "| A_f / D | pieces (by cracks through the thickness) | status |", "|---|---|---|"]
     for name, af in FOCUSED:
         s = (best[name] or {}).get("summary")
-        status = s.get("status") if s else progress_text(best[name]) or "not run"
-        lines.append(f"| {af} | {s.get('pieces') if s else 'missing'} | {status} |")
+        status = status_text(s) if s else progress_text(best[name]) or "not run"
+        lines.append(f"| {af} | {pieces_text(s) if s else 'missing'} | {status} |")
     shown = [d for d in best.values() if d]
     if shown:
         lines += ["", "## Runs", "", "| run | folder | machine | digested |", "|---|---|---|---|"]

@@ -122,6 +122,12 @@ double BreakupTracker::heave_m(const floe::v1::IceStepReply& ice) const {
   return 0.0;
 }
 
+double BreakupTracker::floe_length_m() const {
+  double x_max = -INFINITY;
+  for (const auto& [id, x] : x0_) x_max = std::max(x_max, x);
+  return std::isfinite(x_max) ? x_max - edge_x_ + 0.5 * dx() : NAN;
+}
+
 void BreakupTracker::restore(std::vector<FractureEvent> events, double edge_x, std::int64_t middle_id,
                              double middle_y0, double merge_distance,
                              std::vector<std::pair<std::int64_t, double>> initial_x) {

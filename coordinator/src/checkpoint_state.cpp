@@ -10,8 +10,10 @@
 namespace floe::coordinator {
 
 namespace {
-// Version 2 adds each event's along_m and the ice's initial x; version 1 files still load.
-constexpr char kMagic[8] = {'F', 'L', 'O', 'E', 'C', 'K', 'P', '2'};
+// Version 2 adds each event's along_m and the ice's initial x, version 3 the cracks (CrackTracker);
+// version 1 and 2 files still load.
+constexpr char kMagic[8] = {'F', 'L', 'O', 'E', 'C', 'K', 'P', '3'};
+constexpr char kMagicV2[8] = {'F', 'L', 'O', 'E', 'C', 'K', 'P', '2'};
 constexpr char kMagicV1[8] = {'F', 'L', 'O', 'E', 'C', 'K', 'P', '1'};
 
 struct Writer {
@@ -82,6 +84,15 @@ void save_coordinator_checkpoint(const std::filesystem::path& file, const Coordi
       for (double v : row) w.pod(v);
     w.pod(c.next_snapshot);
     w.pod(c.next_output_s);
+    w.pod(c.crack_merge_distance);
+    w.pod<std::uint64_t>(c.cracks.size());
+    for (const auto& k : c.cracks) {
+      w.pod(k.along_m);
+      w.pod(k.depth_fraction);
+      w.pod(k.max_plastic_strain);
+      w.pod(k.first_t_s);
+      w.pod(k.through_t_s);
+    }
     if (!out) throw std::runtime_error("cannot write " + tmp.string());
   }
   std::filesystem::rename(tmp, file);
@@ -93,7 +104,8 @@ CoordinatorCheckpoint load_coordinator_checkpoint(const std::filesystem::path& f
   char magic[8];
   in.read(magic, sizeof magic);
   const bool v1 = in && std::string(magic, 8) == std::string(kMagicV1, 8);
-  if (!in || (!v1 && std::string(magic, 8) != std::string(kMagic, 8)))
+  const bool v2 = in && std::string(magic, 8) == std::string(kMagicV2, 8);
+  if (!in || (!v1 && !v2 && std::string(magic, 8) != std::string(kMagic, 8)))
     throw std::runtime_error(file.string() + ": not a floecoupler coordinator checkpoint");
   Reader r{in, file.string()};
   CoordinatorCheckpoint c;
@@ -134,6 +146,20 @@ CoordinatorCheckpoint load_coordinator_checkpoint(const std::filesystem::path& f
     for (auto& v : row) v = r.pod<double>();
   c.next_snapshot = r.pod<std::uint32_t>();
   c.next_output_s = r.pod<double>();
+  if (!v1 && !v2) {
+    c.crack_merge_distance = r.pod<double>();
+    const auto nk = r.pod<std::uint64_t>();
+    if (nk > (std::uint64_t{1} << 32)) throw std::runtime_error(file.string() + ": corrupt coordinator checkpoint");
+    for (std::uint64_t k = 0; k < nk; ++k) {
+      CrackRecord rec;
+      rec.along_m = r.pod<double>();
+      rec.depth_fraction = r.pod<double>();
+      rec.max_plastic_strain = r.pod<double>();
+      rec.first_t_s = r.pod<double>();
+      rec.through_t_s = r.pod<double>();
+      c.cracks.push_back(rec);
+    }
+  }
   return c;
 }
 

@@ -23,6 +23,7 @@
 #include "floe/coordinator/breakup.hpp"
 #include "floe/coordinator/case_file.hpp"
 #include "floe/coordinator/checkpoint_state.hpp"
+#include "floe/coordinator/crack_tracker.hpp"
 #include "floe/coordinator/interrupt.hpp"
 #include "floe/coordinator/launcher.hpp"
 #include "floe/coordinator/outputs.hpp"
@@ -129,6 +130,8 @@ class Run {
   HeaveWindow heave_window() const;
   double heave_trough_to_peak(const HeaveWindow& w) const;
   std::string where() const;
+  void write_cracks(Json& j) const;
+  void print_cracks() const;
   void stop_services(const std::string& reason);
   void note_floe_lattice() const;  // says on stderr when whole particles change the floe's size
   void write_fracture_events(const std::vector<FractureEvent>& events, bool fresh) const;
@@ -148,6 +151,7 @@ class Run {
 
   CouplingState state_;
   BreakupTracker breakup_;
+  CrackTracker cracks_;
   std::unique_ptr<TimeSeries> series_;
   std::vector<std::string> fluid_diag_, ice_diag_;
   std::vector<std::ptrdiff_t> checkpoint_column_source_;  // empty: the row is already in column order
@@ -335,6 +339,8 @@ void Run::checkpoint() {
   c.initial_x = breakup_.initial_x();
   c.middle_y0 = breakup_.middle_y0();
   c.merge_distance = breakup_.merge_distance();
+  c.cracks = cracks_.cracks();
+  c.crack_merge_distance = cracks_.merge_distance();
   c.columns = series_->columns();
   c.rows = series_->data();
   c.next_snapshot = next_snapshot_;
@@ -360,10 +366,58 @@ void Run::resume_from(const fs::path& folder) {
   state_ = c.state;
   breakup_.restore(c.events, c.edge_x, c.middle_id, c.middle_y0, c.merge_distance, c.initial_x);
   if (peers_.ice) breakup_.update(state_.ice, state_.time_s);  // the pieces, for a summary before the next step
+  // A checkpoint before version 3 has no cracks: those already there are dated to the resume.
+  cracks_.restore(c.cracks, c.crack_merge_distance > 0 ? c.crack_merge_distance : crack_merge_distance(breakup_.dx()));
+  if (peers_.ice) cracks_.update(state_.ice, state_.time_s);
   series_->restore(c.columns, c.rows);
   next_snapshot_ = c.next_snapshot;
   next_output_s_ = c.next_output_s;
   last_checkpoint_ = folder.string() + " (macro step " + std::to_string(c.state.macro_step) + ")";
+}
+
+// The cracks by the paper's strain indicator (CrackTracker), and the pieces and the fracture
+// length the through cracks give, beside those of the separation test above.
+void Run::write_cracks(Json& j) const {
+  const double D = case_.run.depth_m;
+  const auto over_d = [&](double m) { return D > 0 ? Json::number(m / D) : Json::number(NAN); };
+  Json list = Json::array();
+  for (const auto& c : cracks_.cracks())
+    list.push(Json::object()
+                  .set("along_m", Json::number(c.along_m))
+                  .set("along_over_D", over_d(c.along_m))
+                  .set("depth_fraction", Json::number(c.depth_fraction))
+                  .set("max_plastic_strain", Json::number(c.max_plastic_strain))
+                  .set("first_t_s", Json::number(c.first_t_s))
+                  .set("through_t_s", Json::number(c.through_t_s)));
+  j.set("cracks", std::move(list));
+  j.set("through_cracks", Json::integer(static_cast<long>(cracks_.through_count())));
+  j.set("pieces_by_cracks", Json::integer(static_cast<long>(cracks_.through_count()) + 1));
+  Json lengths = Json::array();
+  const double floe = breakup_.floe_length_m();
+  if (!std::isnan(floe))
+    for (double l : cracks_.piece_lengths_m(floe)) lengths.push(Json::number(l));
+  j.set("piece_lengths_by_cracks_m", std::move(lengths));
+  j.set("crack_fracture_length_m", Json::number(cracks_.fracture_length_m()));
+  j.set("crack_fracture_length_over_D", over_d(cracks_.fracture_length_m()));
+}
+
+// e.g. "  cracks (plastic strain >= 0.1): 1.69 D through the thickness at t = 35.2 s; 2.4 D, 3/4".
+void Run::print_cracks() const {
+  if (cracks_.cracks().empty()) return;
+  const double D = case_.run.depth_m;
+  std::ostringstream os;
+  os.precision(4);
+  os << "  cracks (plastic strain >= 0.1):";
+  const char* sep = " ";
+  for (const auto& c : cracks_.cracks()) {
+    os << sep;
+    sep = "; ";
+    if (D > 0) os << c.along_m / D << " D";
+    else os << c.along_m << " m";
+    if (c.through()) os << " through the thickness at t = " << c.through_t_s << " s";
+    else os << ", " << std::lround(100.0 * c.depth_fraction) << "% of the thickness";
+  }
+  std::cout << os.str() << "\n";
 }
 
 std::string Run::where() const {
@@ -466,6 +520,7 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   j.set("breaking_point_along_m", Json::number(breaking));
   j.set("breaking_point_over_D",
         case_.run.depth_m > 0 ? Json::number(breaking / case_.run.depth_m) : Json::number(NAN));
+  if (peers_.ice) write_cracks(j);
   if (peers_.ice && peers_.fluid) {
     const HeaveWindow window = heave_window();
     const double ym = heave_trough_to_peak(window);
@@ -550,7 +605,11 @@ int Run::execute() {
     } else {
       note_floe_lattice();
       initialise_state(state_, peers_);
-      if (peers_.ice) breakup_.start(state_.ice, scalar(state_.ice.diagnostics(), "dx_m", 0.01));
+      if (peers_.ice) {
+        breakup_.start(state_.ice, scalar(state_.ice.diagnostics(), "dx_m", 0.01));
+        cracks_.start(crack_merge_distance(breakup_.dx()));
+        cracks_.update(state_.ice, state_.time_s);
+      }
       collect_diagnostic_names();
       series_->set_columns(make_columns());
       if (peers_.ice) write_fracture_events(breakup_.events(), true);
@@ -566,7 +625,10 @@ int Run::execute() {
     ice_handler_at_loop_ = peers_.ice ? peers_.ice->handler_seconds() : 0.0;
     while (state_.time_s < case_.run.t_end_s - eps) {
       schedule->advance(state_, peers_, case_.run);
-      if (peers_.ice) write_fracture_events(breakup_.update(state_.ice, state_.time_s), false);
+      if (peers_.ice) {
+        write_fracture_events(breakup_.update(state_.ice, state_.time_s), false);
+        cracks_.update(state_.ice, state_.time_s);
+      }
       record_row();
       if (state_.time_s >= next_output_s_ - eps) {
         snapshot();
@@ -653,6 +715,7 @@ int Run::execute() {
         if (case_.run.depth_m > 0) std::cout << " (" << fl / case_.run.depth_m << " D)";
       }
       std::cout << ", max plastic strain " << state_.ice.max_plastic_strain() << "\n";
+      print_cracks();
     }
     const fs::path abs = fs::absolute(out_);
     std::cout << "  outputs: " << abs.string() << " (summary.json, timeseries.csv/.h5"

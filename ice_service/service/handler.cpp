@@ -155,6 +155,16 @@ class IceAdapter final : public service_kit::SolverAdapter {
     add(*r, "max_principal_stress_x_m", t.max_principal_stress_x);
     add(*r, "max_principal_stress_along_m", t.max_principal_stress_along);
     add(*r, "max_plastic_strain_along_m", t.max_plastic_strain_along);
+    r->clear_cracks();
+    double through = 0;
+    for (const auto& c : solver_.crack_sites()) {
+      auto* site = r->add_cracks();
+      site->set_along_m(c.along);
+      site->set_depth_fraction(c.depth_fraction);
+      site->set_max_plastic_strain(c.max_plastic_strain);
+      through += c.through() ? 1 : 0;
+    }
+    add(*r, "through_cracks", through);
   }
 
   std::string snapshot(const std::string& out_dir, unsigned index) override {

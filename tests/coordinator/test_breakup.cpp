@@ -1,9 +1,11 @@
 // Breakup diagnostics: fracture events, fracture length from the up-wave edge, heave.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "floe/coordinator/breakup.hpp"
+#include "floe/coordinator/crack_tracker.hpp"
 
 namespace {
 // A row of particles at x = 0, 0.01, ..., 0.99 split into pieces at the given particle indices.
@@ -132,4 +134,58 @@ TEST(Breakup, TroughToPeakOfASinusoid) {
   }
   EXPECT_NEAR(floe::coordinator::mean_trough_to_peak(t, y, 2.0, 19.0, 1.3), 0.06, 1e-5);
   EXPECT_TRUE(std::isnan(floe::coordinator::mean_trough_to_peak(t, y, 18.0, 19.0, 1.3)));
+}
+
+namespace {
+// An ice reply carrying only crack sites: (along_m, depth_fraction, max plastic strain).
+floe::v1::IceStepReply cracked(const std::vector<std::array<double, 3>>& sites) {
+  floe::v1::IceStepReply r;
+  for (const auto& [along, depth, eps] : sites) {
+    auto* c = r.add_cracks();
+    c->set_along_m(along);
+    c->set_depth_fraction(depth);
+    c->set_max_plastic_strain(eps);
+  }
+  return r;
+}
+}  // namespace
+
+// A crack that starts at the bottom and grows up through the floe while its centre moves a
+// spacing is one crack: dated when it appeared and when it went through. One far from it is
+// another. The through cracks cut the floe into pieces along it.
+TEST(Cracks, AppearThenRunThroughTheThickness) {
+  using floe::coordinator::CrackTracker;
+  const double dx = 0.005;
+  CrackTracker t;
+  t.start(floe::coordinator::crack_merge_distance(dx));
+  EXPECT_EQ(t.update(cracked({}), 1.0), 0u);
+  EXPECT_TRUE(t.cracks().empty());
+  EXPECT_TRUE(std::isnan(t.fracture_length_m()));
+  EXPECT_EQ(t.update(cracked({{0.675, 0.25, 0.11}}), 2.0), 0u);
+  EXPECT_EQ(t.update(cracked({{0.677, 0.75, 0.2}}), 2.5), 0u);
+  EXPECT_EQ(t.through_count(), 0u);
+  EXPECT_EQ(t.update(cracked({{0.6725 + dx, 1.0, 0.3}, {1.2, 0.25, 0.1}}), 3.0), 1u);
+  EXPECT_EQ(t.update(cracked({{0.6725 + dx, 1.0, 0.35}, {1.2, 1.0, 0.2}}), 4.0), 1u);
+  ASSERT_EQ(t.cracks().size(), 2u);
+  const auto& first = t.cracks()[0];
+  EXPECT_EQ(first.first_t_s, 2.0);
+  EXPECT_EQ(first.through_t_s, 3.0);
+  EXPECT_EQ(first.max_plastic_strain, 0.35);
+  EXPECT_EQ(t.cracks()[1].first_t_s, 3.0);
+  EXPECT_EQ(t.through_count(), 2u);
+  EXPECT_NEAR(t.fracture_length_m(), 0.6775, 1e-12);
+  const auto lengths = t.piece_lengths_m(1.5);
+  ASSERT_EQ(lengths.size(), 3u);
+  EXPECT_NEAR(lengths[0], 0.6775, 1e-12);
+  EXPECT_NEAR(lengths[1], 1.2 - 0.6775, 1e-12);
+  EXPECT_NEAR(lengths[2], 0.3, 1e-12);
+}
+
+// The fracture length is to the crack that went through first, wherever it lies.
+TEST(Cracks, FractureLengthIsToTheFirstThroughInTime) {
+  floe::coordinator::CrackTracker t;
+  t.start(0.02);
+  t.update(cracked({{0.4, 0.5, 0.1}, {1.0, 1.0, 0.2}}), 1.0);
+  t.update(cracked({{0.4, 1.0, 0.3}, {1.0, 1.0, 0.2}}), 2.0);
+  EXPECT_NEAR(t.fracture_length_m(), 1.0, 1e-12);
 }

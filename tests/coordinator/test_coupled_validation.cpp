@@ -196,6 +196,14 @@ TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
   in >> a >> comma >> b;
   EXPECT_GT(std::min(a, b), 0.3) << "a piece of " << std::min(a, b) << " m";
   EXPECT_NEAR(a + b, 1.0, 0.02);
+  // By the paper's strain indicator the first crack through the thickness is the one that parted
+  // the pieces; later cracks through it may not have parted yet, so there are at least as many.
+  const auto crack = summary.find("\"crack_fracture_length_m\": ");
+  ASSERT_NE(crack, std::string::npos) << summary;
+  EXPECT_NEAR(std::stod(summary.substr(crack + 27)), length, 0.01);
+  const auto by_cracks = summary.find("\"pieces_by_cracks\": ");
+  ASSERT_NE(by_cracks, std::string::npos) << summary;
+  EXPECT_GE(std::stoi(summary.substr(by_cracks + 20)), 2);
   fs::remove_all(out);
 }
 

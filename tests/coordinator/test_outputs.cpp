@@ -38,6 +38,8 @@ TEST(CoordinatorCheckpoint, RoundTripsBitExactly) {
   c.columns = {"t_s", "n"};
   c.rows = {{0.0, 1.0}, {0.5, 16.0}};
   c.next_snapshot = 7;
+  c.cracks = {{0.675, 0.75, 0.148, 6.33, NAN}, {1.2, 1.0, 0.4, 7.0, 7.5}};
+  c.crack_merge_distance = 0.02;
   const auto file = std::filesystem::temp_directory_path() / "floe_ckpt_test.bin";
   save_coordinator_checkpoint(file, c);
   const auto r = load_coordinator_checkpoint(file);
@@ -50,6 +52,39 @@ TEST(CoordinatorCheckpoint, RoundTripsBitExactly) {
   ASSERT_EQ(r.events.size(), 1u);
   EXPECT_EQ(r.events[0].along_m, 0.75);
   EXPECT_EQ(r.initial_x, c.initial_x);
+  ASSERT_EQ(r.cracks.size(), 2u);
+  EXPECT_EQ(r.cracks[0].depth_fraction, 0.75);
+  EXPECT_FALSE(r.cracks[0].through());
+  EXPECT_EQ(r.cracks[1].through_t_s, 7.5);
+  EXPECT_EQ(r.crack_merge_distance, 0.02);
+  std::filesystem::remove(file);
+}
+
+// A checkpoint from before the cracks were kept (version 2) loads with none.
+TEST(CoordinatorCheckpoint, VersionTwoLoadsWithoutCracks) {
+  CoordinatorCheckpoint c;
+  c.state.macro_step = 11;
+  c.columns = {"t_s"};
+  c.rows = {{0.5}};
+  c.next_output_s = 0.75;
+  const auto file = std::filesystem::temp_directory_path() / "floe_ckpt_v2_test.bin";
+  save_coordinator_checkpoint(file, c);
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[7] = '2';
+  bytes.resize(bytes.size() - 16);  // the crack merge distance and the crack count (0)
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << bytes;
+  }
+  const auto r = load_coordinator_checkpoint(file);
+  EXPECT_EQ(r.state.macro_step, 11u);
+  EXPECT_EQ(r.next_output_s, 0.75);
+  EXPECT_TRUE(r.cracks.empty());
+  EXPECT_EQ(r.crack_merge_distance, 0.0);
   std::filesystem::remove(file);
 }
 

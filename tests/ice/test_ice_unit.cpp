@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -9,6 +10,7 @@
 
 #include "floe/ice/artificial_stress.hpp"
 #include "floe/ice/constitutive.hpp"
+#include "floe/ice/crack_sites.hpp"
 #include "floe/ice/ice_solver.hpp"
 #include "floe/ice/reference_configuration.hpp"
 #include "floe/ice/separation.hpp"
@@ -588,3 +590,48 @@ TEST(IceUnit, ParsesGroupsAndDefaults) {
 
 }  // namespace
 }  // namespace floe::ice
+
+// Cracks by the strain indicator (Section 5.1.2) on a 40 x 4 lattice, dx = 0.01.
+namespace {
+std::vector<double> lattice_strain(const std::vector<std::array<long, 2>>& cracked, double eps = 0.2) {
+  std::vector<double> e(40 * 4, 0.05);  // yielded a little everywhere: below the indicator
+  for (const auto& [col, row] : cracked) e[static_cast<std::size_t>(row * 40 + col)] = eps;
+  return e;
+}
+}  // namespace
+
+TEST(CrackSites, ThroughPartialAndInclinedCracks) {
+  using floe::ice::find_crack_sites;
+  EXPECT_TRUE(find_crack_sites(lattice_strain({}), 40, 4, 0.01).empty());
+  // Columns 10-11 through all four rows: one site at its centre, 11 dx from the up-wave edge.
+  auto s = find_crack_sites(lattice_strain({{10, 0}, {10, 1}, {10, 2}, {10, 3}, {11, 0}, {11, 1}, {11, 2}, {11, 3}}), 40, 4, 0.01);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_NEAR(s[0].along, 0.11, 1e-12);
+  EXPECT_TRUE(s[0].through());
+  EXPECT_EQ(s[0].max_plastic_strain, 0.2);
+  // The bottom three rows only: three quarters of the thickness, not through.
+  s = find_crack_sites(lattice_strain({{20, 0}, {20, 1}, {20, 2}}), 40, 4, 0.01);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].depth_fraction, 0.75);
+  EXPECT_FALSE(s[0].through());
+  // Inclined at 45 degrees, one column per row: one site, through.
+  s = find_crack_sites(lattice_strain({{5, 0}, {6, 1}, {7, 2}, {8, 3}}), 40, 4, 0.01);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_TRUE(s[0].through());
+  EXPECT_NEAR(s[0].along, 0.07, 1e-12);
+  // One clean column between two strained ones is still one crack; two clean columns make two.
+  EXPECT_EQ(find_crack_sites(lattice_strain({{5, 0}, {7, 3}}), 40, 4, 0.01).size(), 1u);
+  s = find_crack_sites(lattice_strain({{5, 0}, {8, 3}, {39, 0}}), 40, 4, 0.01);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_NEAR(s[2].along, 0.395, 1e-12);
+  EXPECT_EQ(s[0].depth_fraction, 0.25);
+}
+
+TEST(CrackSites, WrongSizeNamesTheLattice) {
+  try {
+    floe::ice::find_crack_sites(std::vector<double>(10, 0.0), 40, 4, 0.01);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("10 strains for a 40 x 4 lattice"), std::string::npos) << e.what();
+  }
+}

@@ -213,6 +213,8 @@ struct BendingResult {
   double split_time = 0.0, split_stress = 0.0;
   double split_share = 0.0;   // particles in the two halves / all particles
   double half_gap = 0.0;      // inner-edge distance between the halves at the split [m]
+  // The first crack through the thickness by the strain indicator (crack_sites.hpp).
+  double through_time = 0.0, through_along = -1.0, mid_along = 0.0;
 };
 
 constexpr double kHalf = 0.45;
@@ -258,6 +260,7 @@ BendingResult run_bending(const std::vector<std::string>& ov) {
   r.span = span;
   const double d = c.ice.floe.thickness;
   const double xmid = 0.5 * (xs[0] + xs[1]);
+  r.mid_along = xmid - c.ice.floe.left_edge;
   const double cr = s.drucker_prager().cohesion_residual;
   auto flexural = [&](double t) { return 3.0 * std::abs(load->fy_rate * t) * span / (2.0 * d * d); };
   const double dt = s.dt_bound();
@@ -282,6 +285,13 @@ BendingResult run_bending(const std::vector<std::string>& ov) {
       r.break_time = s.time();
       r.break_x = s.break_events().front().x;
     }
+    if (r.through_time == 0.0 && s.step_count() % 20 == 0)
+      for (const auto& site : s.crack_sites())
+        if (site.through()) {
+          r.through_time = s.time();
+          r.through_along = site.along;
+          break;
+        }
     if (r.break_stress > 0.0 && s.step_count() % 20 == 0 &&
         halves_separated(s, xmid, r.split_share, r.half_gap)) {
       r.split_time = s.time();
@@ -337,6 +347,10 @@ TEST(IceValidation, ThreePointBendingCracksAtFlexuralStrengthAndSplits) {
                                << " pieces)";
   EXPECT_GE(r.split_share, 2.0 * kHalf);
   EXPECT_LT(r.half_gap, 0.1 * span) << "the halves are not separated at mid-span";
+  // By the paper's strain indicator the beam is broken through at mid-span before the halves part.
+  ASSERT_GT(r.through_time, 0.0) << "no crack ran through the thickness";
+  EXPECT_LE(r.through_time, r.split_time);
+  EXPECT_NEAR(r.through_along, r.mid_along, 3.0 * c.ice.dx);
   std::printf("[ measure  ] bending: plastic strain 0.1 at %.3f sigma_f, first broken bond at %.3f "
               "sigma_f, %.2f ms later (first-mode period %.2f ms); split into halves at %.2f ms "
               "after the first bond (%.3f sigma_f), halves %.1f%% of the particles, gap %.1f mm\n",

@@ -132,6 +132,25 @@ class ValidationReport(SyntheticRuns):
         r = self.row("case_a")
         self.assertEqual((r[3], r[5], r[7]), ("1.75 (crack)", "7.7%", "11.6%"))
 
+    def test_solitary_pieces_and_first_piece_by_separation_else_by_the_first_crack_through(self):
+        def solitary(name, summary):
+            os.makedirs(os.path.join(self.runs, name))
+            with open(os.path.join(self.runs, name, "summary.json"), "w") as f:
+                json.dump(dict({"status": "completed", "depth_m": 0.4, "t_end_nd": 28.0}, **summary), f)
+        # Parted by the separation test: its first piece, 0.5 m = 1.25 D.
+        solitary("solitary_h030", {"pieces": 2, "piece_lengths_m": [0.5, 1.0], "fracture_length_over_D": 1.25,
+                                   "pieces_by_cracks": 2, "piece_lengths_by_cracks_m": [0.49, 1.01]})
+        # One piece yet, one crack through the thickness 0.6 m from the up-wave edge.
+        solitary("solitary_h015", {"pieces": 1, "piece_lengths_m": [1.5], "pieces_by_cracks": 2,
+                                   "piece_lengths_by_cracks_m": [0.6, 0.9]})
+        # Whole by both: no first piece.
+        solitary("solitary_h0225", {"pieces": 1, "piece_lengths_m": [1.5], "pieces_by_cracks": 1,
+                                    "piece_lengths_by_cracks_m": [1.5]})
+        self.rerun()
+        self.assertEqual(self.row("0.3")[1:3], ["2 (2 by cracks)", "1.25"])
+        self.assertEqual(self.row("0.15")[1:3], ["1 (2 by cracks)", "1.5 (crack)"])
+        self.assertEqual(self.row("0.225")[1:3], ["1 (1 by cracks)", "-"])
+
     def test_the_incident_wave_before_the_yield_from_the_two_probes(self):
         # D = 9.81 m: sqrt(D/g) = 1 s. Incident height 0.9 H, reflection 0.2 until the yield at
         # t = 60; after it a much larger wave, which must not count.

@@ -41,6 +41,8 @@ class BreakupTracker {
   // A piece's length along the floe as it lay at t = 0: its particles' span plus one spacing
   // (each outer particle holds half a spacing beyond its centre), so a tilted piece keeps it.
   double length_along(const PieceExtent& p) const { return p.along_max - p.along_min + dx(); }
+  // The whole floe's length as it lay at t = 0; NaN when its initial positions are not known.
+  double floe_length_m() const;
   const std::vector<FractureEvent>& events() const { return events_; }
   // along_m of the first break; negative when unbroken.
   double fracture_length_m() const;

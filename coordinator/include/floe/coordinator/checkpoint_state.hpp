@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "floe/coordinator/breakup.hpp"
+#include "floe/coordinator/crack_tracker.hpp"
 #include "floe/coordinator/schedule.hpp"
 
 namespace floe::coordinator {
@@ -21,6 +22,8 @@ struct CoordinatorCheckpoint {
   std::vector<std::vector<double>> rows;
   std::uint32_t next_snapshot = 0;
   double next_output_s = 0.0;
+  std::vector<CrackRecord> cracks;  // empty from a checkpoint before version 3
+  double crack_merge_distance = 0.0;  // 0: not in the checkpoint
 };
 
 void save_coordinator_checkpoint(const std::filesystem::path& file, const CoordinatorCheckpoint& c);

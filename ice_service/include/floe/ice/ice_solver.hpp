@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "floe/ice/bonds.hpp"
+#include "floe/ice/crack_sites.hpp"
 #include "floe/ice/ice_config.hpp"
 #include "floe/ice/material.hpp"
 #include "floe/ice/reference_configuration.hpp"
@@ -122,6 +123,10 @@ class IceSolver {
   std::size_t broken_bond_count() const { return bonds_.broken_count(); }
   const std::vector<BreakEvent>& break_events() const { return events_; }
   const BondList& bonds() const { return bonds_; }
+  // Cracks by the paper's strain indicator, in the initial lattice (crack_sites.hpp).
+  std::vector<CrackSite> crack_sites() const {
+    return find_crack_sites(eps_p_, cfg_.floe.columns(dx_), cfg_.floe.rows(dx_), dx_);
+  }
 
   // --- diagnostics and output ---
   IceTotals totals() const;

@@ -1,0 +1,50 @@
+#pragma once
+// Cracks by the paper's breakup indicator, followed over a run: the ice reports where its
+// accumulated plastic strain has passed 0.1 (Section 5.1.2) and how far through the thickness
+// each such site runs; this keeps when each crack appeared and when it first ran through. A
+// crack through the thickness breaks the floe by the paper's criterion even while the pieces
+// still touch and the separation test (Eq. 40) has not parted them (BreakupTracker).
+#include <cmath>
+#include <vector>
+
+#include "floe/v1/floe.pb.h"
+
+namespace floe::coordinator {
+
+struct CrackRecord {
+  double along_m = 0.0;          // from the up-wave edge, in the floe as it lay at t = 0
+  double depth_fraction = 0.0;   // latest share of the thickness it runs through
+  double max_plastic_strain = 0.0;
+  double first_t_s = 0.0;        // when it first passed the strain indicator
+  double through_t_s = NAN;      // when it first ran through the thickness; NaN: not yet
+  bool through() const { return !std::isnan(through_t_s); }
+};
+
+// Sites nearer than this are one crack: a band of plastic strain widens by about a kernel
+// support (2.6 dx for the ice) as it grows, and its centre moves with it.
+inline double crack_merge_distance(double dx_m) { return 4.0 * dx_m; }
+
+class CrackTracker {
+ public:
+  // Sites closer than merge_m to a known crack are that crack (its centre moves as it grows).
+  void start(double merge_m) { merge_ = merge_m; cracks_.clear(); }
+  // Updates the known cracks from the reply; returns how many ran through with this reply.
+  std::size_t update(const floe::v1::IceStepReply& ice, double t_s);
+
+  const std::vector<CrackRecord>& cracks() const { return cracks_; }  // in order along the floe
+  std::size_t through_count() const;
+  // along_m of the first crack through the thickness (the earliest; among simultaneous ones the
+  // one nearest the up-wave edge); NaN when none.
+  double fracture_length_m() const;
+  // The lengths along the floe of the pieces the through cracks cut it into, up-wave first.
+  std::vector<double> piece_lengths_m(double floe_length_m) const;
+
+  void restore(std::vector<CrackRecord> cracks, double merge_m) { cracks_ = std::move(cracks); merge_ = merge_m; }
+  double merge_distance() const { return merge_; }
+
+ private:
+  double merge_ = 0.0;
+  std::vector<CrackRecord> cracks_;
+};
+
+}  // namespace floe::coordinator
