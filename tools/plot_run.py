@@ -8,8 +8,9 @@
   whole tank and, with a floe, a second panel on the floe and a floe length either side of it
   (a 60 D tank is a thin strip at equal aspect);
 - wave_elevation.png: free-surface elevation at the wave probes, each named by its x;
-- heave.png: heave of the floe's middle; pieces.png: pieces across the floe and fragments
-  (chips included) over time.
+- heave.png: heave of the floe's middle; pieces.png: pieces across the floe, fragments
+  (chips included) and, where the run has through_cracks, the pieces its cracks through
+  the thickness make by the paper's strain indicator, over time.
 Uses Debian's python3-h5py and python3-matplotlib (run with /usr/bin/python3).
 """
 import argparse
@@ -179,10 +180,13 @@ def main():
     ts = read_timeseries(a.out)
     written = plot_snapshots(a.out, name, a.snapshots)
     probes = sorted(c for c in ts if c.startswith("fluid_eta_"))
-    pieces = {"pieces": "pieces across the floe", "fragments": "fragments (chips included)"}
+    pieces = {"pieces": "pieces across the floe", "fragments": "fragments (chips included)",
+              "pieces_by_cracks": "pieces by cracks through the thickness (eps_p >= 0.1)"}
+    if "through_cracks" in ts:
+        ts["pieces_by_cracks"] = [n + 1 for n in ts["through_cracks"]]
     for args in [(probes, "elevation eta [m]", "wave elevation at the probes", "wave_elevation.png", probe_labels(a.out)),
                  (["heave_m"], "heave [m]", "heave of the floe's middle", "heave.png"),
-                 (["pieces", "fragments"], "count [-]", "number of ice pieces", "pieces.png", pieces)]:
+                 (["pieces", "fragments", "pieces_by_cracks"], "count [-]", "number of ice pieces", "pieces.png", pieces)]:
         path = plot_series(a.out, name, ts, *args)
         if path:
             written.append(path)

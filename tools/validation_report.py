@@ -40,7 +40,7 @@ FOCUSED = (("focused_a005", 0.05), ("focused_a0075", 0.075), ("focused_a010", 0.
 SUMMARY_KEYS = ("status", "depth_m", "fracture_length_over_D", "pieces", "piece_lengths_m",
                 "fracture_events", "t_end_nd", "wall_seconds", "fragments", "max_plastic_strain",
                 "breaking_point_over_D", "t_end_s", "cracks", "through_cracks", "pieces_by_cracks",
-                "piece_lengths_by_cracks_m", "crack_fracture_length_over_D")
+                "piece_lengths_by_cracks_m")
 
 
 def base_case(name):
@@ -169,14 +169,14 @@ def pieces_text(summary):
 
 def first_piece_length(summary):
     """(length / D of the up-wave piece, its kind): parted by the separation test, else cut off
-    by the first crack through the thickness (" (crack)"); (None, "") while the floe is whole."""
+    by the first crack through the thickness (" (through crack)"); (None, "") while the floe is whole."""
     depth = summary.get("depth_m") or 0.4
     parted = summary.get("piece_lengths_m") or []
     if len(parted) >= 2:
         return parted[0] / depth, ""
     by_cracks = summary.get("piece_lengths_by_cracks_m") or []
     if len(by_cracks) >= 2:
-        return by_cracks[0] / depth, " (crack)"
+        return by_cracks[0] / depth, " (through crack)"
     return None, ""
 
 
@@ -443,8 +443,8 @@ def main():
               "yield. The piston reflects: what the floe sends back returns as incident wave, so a height ratio "
               "away from 1 says the floe did not see the case's wave."]
     lines += ["", "## Solitary waves: first piece length (Section 5.2, Fig. 19)", "",
-              "| H / D | pieces (by cracks through the thickness) | first piece length / D (crack: cut off by a crack, "
-              "pieces not apart yet) | largest plastic strain, last snapshot: x / D, eps_p at t / sqrt(D/g) | status |",
+              "| H / D | pieces (by cracks through the thickness) | first piece length / D (through crack: cut off by a "
+              "crack through the thickness, pieces not apart yet) | largest plastic strain, last snapshot: x / D, eps_p at t / sqrt(D/g) | status |",
               "|---|---|---|---|---|"]
     for name, h in SOLITARY:
         s = (best[name] or {}).get("summary")

@@ -132,6 +132,10 @@ class Run {
   std::string where() const;
   void write_cracks(Json& j) const;
   void print_cracks() const;
+  // Whether the ice service reports cracks (the crack_sites diagnostic; not every solver does).
+  bool reports_cracks() const {
+    return peers_.ice && !std::isnan(scalar(state_.ice.diagnostics(), "crack_sites"));
+  }
   void stop_services(const std::string& reason);
   void note_floe_lattice() const;  // says on stderr when whole particles change the floe's size
   void write_fracture_events(const std::vector<FractureEvent>& events, bool fresh) const;
@@ -244,6 +248,7 @@ std::vector<std::string> Run::make_columns() const {
     // chips crushed off a corner or a face included.
     for (const char* k : {"pieces", "broken_bonds", "max_plastic_strain", "heave_m", "fracture_events", "fragments"})
       c.push_back(k);
+    if (reports_cracks()) c.push_back("through_cracks");  // CrackTracker::through_count
     if (peers_.fluid) {
       c.push_back("force_x_N");
       c.push_back("force_y_N");
@@ -267,6 +272,7 @@ void Run::record_row() {
     row.push_back(breakup_.heave_m(state_.ice));
     row.push_back(static_cast<double>(breakup_.events().size()));
     row.push_back(state_.ice.pieces());
+    if (reports_cracks()) row.push_back(static_cast<double>(cracks_.through_count()));
     if (peers_.fluid) {
       double fx = 0, fy = 0;
       for (double v : state_.fluid.forces_on_ice().fx()) fx += v;
@@ -366,9 +372,11 @@ void Run::resume_from(const fs::path& folder) {
   state_ = c.state;
   breakup_.restore(c.events, c.edge_x, c.middle_id, c.middle_y0, c.merge_distance, c.initial_x);
   if (peers_.ice) breakup_.update(state_.ice, state_.time_s);  // the pieces, for a summary before the next step
-  // A checkpoint before version 3 has no cracks: those already there are dated to the resume.
-  cracks_.restore(c.cracks, c.crack_merge_distance > 0 ? c.crack_merge_distance : crack_merge_distance(breakup_.dx()));
-  if (peers_.ice) cracks_.update(state_.ice, state_.time_s);
+  const bool cracks_kept = c.crack_merge_distance > 0;  // version 3
+  cracks_.restore(c.cracks, cracks_kept ? c.crack_merge_distance : crack_merge_distance(breakup_.dx()),
+                  breakup_.floe_length_m());
+  // A checkpoint before version 3 kept no cracks, and its replies carry none: the cracks there
+  // already are found, and dated, with the first step after the resume.
   series_->restore(c.columns, c.rows);
   next_snapshot_ = c.next_snapshot;
   next_output_s_ = c.next_output_s;
@@ -378,6 +386,7 @@ void Run::resume_from(const fs::path& folder) {
 // The cracks by the paper's strain indicator (CrackTracker), and the pieces and the fracture
 // length the through cracks give, beside those of the separation test above.
 void Run::write_cracks(Json& j) const {
+  if (!reports_cracks()) return;  // this ice service does not report cracks: no keys, not "none"
   const double D = case_.run.depth_m;
   const auto over_d = [&](double m) { return D > 0 ? Json::number(m / D) : Json::number(NAN); };
   Json list = Json::array();
@@ -388,20 +397,19 @@ void Run::write_cracks(Json& j) const {
                   .set("depth_fraction", Json::number(c.depth_fraction))
                   .set("max_plastic_strain", Json::number(c.max_plastic_strain))
                   .set("first_t_s", Json::number(c.first_t_s))
-                  .set("through_t_s", Json::number(c.through_t_s)));
+                  .set("through_t_s", Json::number(c.through_t_s))
+                  .set("at_edge", Json::boolean(cracks_.at_edge(c))));
   j.set("cracks", std::move(list));
   j.set("through_cracks", Json::integer(static_cast<long>(cracks_.through_count())));
   j.set("pieces_by_cracks", Json::integer(static_cast<long>(cracks_.through_count()) + 1));
   Json lengths = Json::array();
-  const double floe = breakup_.floe_length_m();
-  if (!std::isnan(floe))
-    for (double l : cracks_.piece_lengths_m(floe)) lengths.push(Json::number(l));
+  for (double l : cracks_.piece_lengths_m()) lengths.push(Json::number(l));
   j.set("piece_lengths_by_cracks_m", std::move(lengths));
   j.set("crack_fracture_length_m", Json::number(cracks_.fracture_length_m()));
   j.set("crack_fracture_length_over_D", over_d(cracks_.fracture_length_m()));
 }
 
-// e.g. "  cracks (plastic strain >= 0.1): 1.69 D through the thickness at t = 35.2 s; 2.4 D, 3/4".
+// e.g. "  cracks (plastic strain >= 0.1): 1.69 D through the thickness at t = 35.2 s; 2.4 D, 75% of the thickness".
 void Run::print_cracks() const {
   if (cracks_.cracks().empty()) return;
   const double D = case_.run.depth_m;
@@ -416,6 +424,7 @@ void Run::print_cracks() const {
     else os << c.along_m << " m";
     if (c.through()) os << " through the thickness at t = " << c.through_t_s << " s";
     else os << ", " << std::lround(100.0 * c.depth_fraction) << "% of the thickness";
+    if (cracks_.at_edge(c)) os << " (at the floe's end: a chip)";
   }
   std::cout << os.str() << "\n";
 }
@@ -607,7 +616,7 @@ int Run::execute() {
       initialise_state(state_, peers_);
       if (peers_.ice) {
         breakup_.start(state_.ice, scalar(state_.ice.diagnostics(), "dx_m", 0.01));
-        cracks_.start(crack_merge_distance(breakup_.dx()));
+        cracks_.start(crack_merge_distance(breakup_.dx()), breakup_.floe_length_m());
         cracks_.update(state_.ice, state_.time_s);
       }
       collect_diagnostic_names();

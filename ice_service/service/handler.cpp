@@ -156,15 +156,18 @@ class IceAdapter final : public service_kit::SolverAdapter {
     add(*r, "max_principal_stress_along_m", t.max_principal_stress_along);
     add(*r, "max_plastic_strain_along_m", t.max_plastic_strain_along);
     r->clear_cracks();
-    double through = 0;
-    for (const auto& c : solver_.crack_sites()) {
+    const auto sites = solver_.crack_sites();
+    for (const auto& c : sites) {
       auto* site = r->add_cracks();
       site->set_along_m(c.along);
       site->set_depth_fraction(c.depth_fraction);
       site->set_max_plastic_strain(c.max_plastic_strain);
-      through += c.through() ? 1 : 0;
+      site->set_begin_m(c.begin);
+      site->set_end_m(c.end);
     }
-    add(*r, "through_cracks", through);
+    // How many sites this reply has, of any depth; its presence tells the coordinator that this
+    // ice service reports cracks at all (a solver that does not sends neither).
+    add(*r, "crack_sites", static_cast<double>(sites.size()));
   }
 
   std::string snapshot(const std::string& out_dir, unsigned index) override {

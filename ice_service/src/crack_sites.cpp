@@ -40,6 +40,8 @@ std::vector<CrackSite> find_crack_sites(std::span<const double> eps_p, long nx, 
         s.max_plastic_strain = std::max(s.max_plastic_strain, e);
       }
     s.along = moment / weight;
+    s.begin = static_cast<double>(c) * dx;
+    s.end = static_cast<double>(last + 1) * dx;
     s.depth_fraction = static_cast<double>(std::count(row_cracked.begin(), row_cracked.end(), 1)) /
                        static_cast<double>(ny);
     sites.push_back(s);

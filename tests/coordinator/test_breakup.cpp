@@ -137,16 +137,28 @@ TEST(Breakup, TroughToPeakOfASinusoid) {
 }
 
 namespace {
-// An ice reply carrying only crack sites: (along_m, depth_fraction, max plastic strain).
-floe::v1::IceStepReply cracked(const std::vector<std::array<double, 3>>& sites) {
+// An ice reply carrying only crack sites: (along_m, depth_fraction, max plastic strain), each
+// spanning one spacing either side of its centre unless a span is given.
+struct Site {
+  double along, depth, eps, begin = NAN, end = NAN;
+};
+floe::v1::IceStepReply cracked(const std::vector<Site>& sites, double dx = 0.005) {
   floe::v1::IceStepReply r;
-  for (const auto& [along, depth, eps] : sites) {
+  for (const auto& s : sites) {
     auto* c = r.add_cracks();
-    c->set_along_m(along);
-    c->set_depth_fraction(depth);
-    c->set_max_plastic_strain(eps);
+    c->set_along_m(s.along);
+    c->set_depth_fraction(s.depth);
+    c->set_max_plastic_strain(s.eps);
+    c->set_begin_m(std::isnan(s.begin) ? s.along - dx : s.begin);
+    c->set_end_m(std::isnan(s.end) ? s.along + dx : s.end);
   }
   return r;
+}
+constexpr double kDx = 0.005, kFloe = 1.5;
+floe::coordinator::CrackTracker tracker() {
+  floe::coordinator::CrackTracker t;
+  t.start(floe::coordinator::crack_merge_distance(kDx), kFloe);
+  return t;
 }
 }  // namespace
 
@@ -154,18 +166,15 @@ floe::v1::IceStepReply cracked(const std::vector<std::array<double, 3>>& sites) 
 // spacing is one crack: dated when it appeared and when it went through. One far from it is
 // another. The through cracks cut the floe into pieces along it.
 TEST(Cracks, AppearThenRunThroughTheThickness) {
-  using floe::coordinator::CrackTracker;
-  const double dx = 0.005;
-  CrackTracker t;
-  t.start(floe::coordinator::crack_merge_distance(dx));
+  auto t = tracker();
   EXPECT_EQ(t.update(cracked({}), 1.0), 0u);
   EXPECT_TRUE(t.cracks().empty());
   EXPECT_TRUE(std::isnan(t.fracture_length_m()));
   EXPECT_EQ(t.update(cracked({{0.675, 0.25, 0.11}}), 2.0), 0u);
   EXPECT_EQ(t.update(cracked({{0.677, 0.75, 0.2}}), 2.5), 0u);
   EXPECT_EQ(t.through_count(), 0u);
-  EXPECT_EQ(t.update(cracked({{0.6725 + dx, 1.0, 0.3}, {1.2, 0.25, 0.1}}), 3.0), 1u);
-  EXPECT_EQ(t.update(cracked({{0.6725 + dx, 1.0, 0.35}, {1.2, 1.0, 0.2}}), 4.0), 1u);
+  EXPECT_EQ(t.update(cracked({{0.6725 + kDx, 1.0, 0.3}, {1.2, 0.25, 0.1}}), 3.0), 1u);
+  EXPECT_EQ(t.update(cracked({{0.6725 + kDx, 1.0, 0.35}, {1.2, 1.0, 0.2}}), 4.0), 1u);
   ASSERT_EQ(t.cracks().size(), 2u);
   const auto& first = t.cracks()[0];
   EXPECT_EQ(first.first_t_s, 2.0);
@@ -174,18 +183,54 @@ TEST(Cracks, AppearThenRunThroughTheThickness) {
   EXPECT_EQ(t.cracks()[1].first_t_s, 3.0);
   EXPECT_EQ(t.through_count(), 2u);
   EXPECT_NEAR(t.fracture_length_m(), 0.6775, 1e-12);
-  const auto lengths = t.piece_lengths_m(1.5);
+  const auto lengths = t.piece_lengths_m();
   ASSERT_EQ(lengths.size(), 3u);
   EXPECT_NEAR(lengths[0], 0.6775, 1e-12);
   EXPECT_NEAR(lengths[1], 1.2 - 0.6775, 1e-12);
   EXPECT_NEAR(lengths[2], 0.3, 1e-12);
+  // The same reply again changes nothing (a resume re-applies its checkpoint's reply).
+  const auto before = t.cracks();
+  EXPECT_EQ(t.update(cracked({{0.6725 + kDx, 1.0, 0.35}, {1.2, 1.0, 0.2}}), 4.5), 0u);
+  ASSERT_EQ(t.cracks().size(), 2u);
+  EXPECT_EQ(t.cracks()[1].through_t_s, before[1].through_t_s);
 }
 
 // The fracture length is to the crack that went through first, wherever it lies.
 TEST(Cracks, FractureLengthIsToTheFirstThroughInTime) {
-  floe::coordinator::CrackTracker t;
-  t.start(0.02);
+  auto t = tracker();
   t.update(cracked({{0.4, 0.5, 0.1}, {1.0, 1.0, 0.2}}), 1.0);
   t.update(cracked({{0.4, 1.0, 0.3}, {1.0, 1.0, 0.2}}), 2.0);
   EXPECT_NEAR(t.fracture_length_m(), 1.0, 1e-12);
+}
+
+// Two sites 3 dx apart (two clean columns between them) are two cracks, each keeping its own
+// depth, even though both lie within the merge distance of either.
+TEST(Cracks, TwoNearSitesStayTwoCracks) {
+  auto t = tracker();
+  t.update(cracked({{0.70, 1.0, 0.3}, {0.715, 0.25, 0.1}}), 1.0);
+  t.update(cracked({{0.70, 1.0, 0.3}, {0.715, 0.25, 0.1}}), 2.0);
+  ASSERT_EQ(t.cracks().size(), 2u);
+  EXPECT_EQ(t.cracks()[0].depth_fraction, 1.0);
+  EXPECT_EQ(t.cracks()[1].depth_fraction, 0.25);
+  EXPECT_EQ(t.through_count(), 1u);
+  EXPECT_NEAR(t.fracture_length_m(), 0.70, 1e-12);
+  // The gap fills in: one band over both. One crack, dated from the earlier, no sliver piece.
+  t.update(cracked({{0.708, 1.0, 0.4, 0.69, 0.725}}), 3.0);
+  ASSERT_EQ(t.cracks().size(), 1u);
+  EXPECT_EQ(t.cracks()[0].first_t_s, 1.0);
+  EXPECT_EQ(t.cracks()[0].through_t_s, 1.0);
+  EXPECT_EQ(t.piece_lengths_m().size(), 2u);
+}
+
+// A face crushed through at the floe's end cuts off a chip, not a piece.
+TEST(Cracks, ACrushedEndIsNoPiece) {
+  auto t = tracker();
+  EXPECT_EQ(t.update(cracked({{0.0075, 1.0, 0.5}, {kFloe - 0.005, 1.0, 0.5}}), 1.0), 0u);
+  ASSERT_EQ(t.cracks().size(), 2u);
+  EXPECT_TRUE(t.at_edge(t.cracks()[0]));
+  EXPECT_TRUE(t.at_edge(t.cracks()[1]));
+  EXPECT_EQ(t.through_count(), 0u);
+  EXPECT_TRUE(std::isnan(t.fracture_length_m()));
+  ASSERT_EQ(t.piece_lengths_m().size(), 1u);
+  EXPECT_EQ(t.piece_lengths_m()[0], kFloe);
 }

@@ -607,6 +607,8 @@ TEST(CrackSites, ThroughPartialAndInclinedCracks) {
   auto s = find_crack_sites(lattice_strain({{10, 0}, {10, 1}, {10, 2}, {10, 3}, {11, 0}, {11, 1}, {11, 2}, {11, 3}}), 40, 4, 0.01);
   ASSERT_EQ(s.size(), 1u);
   EXPECT_NEAR(s[0].along, 0.11, 1e-12);
+  EXPECT_NEAR(s[0].begin, 0.10, 1e-12);
+  EXPECT_NEAR(s[0].end, 0.12, 1e-12);
   EXPECT_TRUE(s[0].through());
   EXPECT_EQ(s[0].max_plastic_strain, 0.2);
   // The bottom three rows only: three quarters of the thickness, not through.

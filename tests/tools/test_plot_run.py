@@ -26,9 +26,10 @@ class PlotRun(unittest.TestCase):
         with open(os.path.join(out, "case.yaml"), "w") as f:
             f.write("units: {D: 0.4}\nfluid:\n  probes: [10 D, 2.5, 3 m]\n")
         with open(os.path.join(out, "timeseries.csv"), "w") as f:
-            f.write("t_s,fluid_eta_0_m,fluid_eta_1_m,heave_m,pieces,fragments\n")
+            f.write("t_s,fluid_eta_0_m,fluid_eta_1_m,heave_m,pieces,fragments,through_cracks\n")
             for k in range(20):
-                f.write(f"{0.1 * k},{0.01 * np.sin(k)},{0.01 * np.cos(k)},{0.001 * k},{1 + (k > 10)},{1 + (k > 10) + (k > 15)}\n")
+                f.write(f"{0.1 * k},{0.01 * np.sin(k)},{0.01 * np.cos(k)},{0.001 * k},{1 + (k > 10)},"
+                        f"{1 + (k > 10) + (k > 15)},{int(k > 8)}\n")
         # A 6 m tank of water 0.4 m deep, a 1 m floe of 2 rows at x = 2-3 m.
         xf, yf = np.meshgrid(np.arange(0.05, 6.0, 0.1), np.arange(0.05, 0.4, 0.1))
         self.ice_x = np.tile(np.arange(2.005, 3.0, 0.01), 2)

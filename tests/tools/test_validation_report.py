@@ -148,7 +148,7 @@ class ValidationReport(SyntheticRuns):
                                     "piece_lengths_by_cracks_m": [1.5]})
         self.rerun()
         self.assertEqual(self.row("0.3")[1:3], ["2 (2 by cracks)", "1.25"])
-        self.assertEqual(self.row("0.15")[1:3], ["1 (2 by cracks)", "1.5 (crack)"])
+        self.assertEqual(self.row("0.15")[1:3], ["1 (2 by cracks)", "1.5 (through crack)"])
         self.assertEqual(self.row("0.225")[1:3], ["1 (1 by cracks)", "-"])
 
     def test_the_incident_wave_before_the_yield_from_the_two_probes(self):

@@ -21,29 +21,37 @@ struct CrackRecord {
 };
 
 // Sites nearer than this are one crack: a band of plastic strain widens by about a kernel
-// support (2.6 dx for the ice) as it grows, and its centre moves with it.
+// support (2.6 dx for the ice) as it grows, and its centre moves with it. It is also the edge
+// margin: a face crushed within it of the floe's ends cuts off a chip, not a piece.
 inline double crack_merge_distance(double dx_m) { return 4.0 * dx_m; }
 
 class CrackTracker {
  public:
-  // Sites closer than merge_m to a known crack are that crack (its centre moves as it grows).
-  void start(double merge_m) { merge_ = merge_m; cracks_.clear(); }
-  // Updates the known cracks from the reply; returns how many ran through with this reply.
+  // floe_length_m: the floe's length as it lay at t = 0 (NaN: unknown, no edge margin).
+  void start(double merge_m, double floe_length_m);
+  // Updates the known cracks from the reply: each site continues the nearest known crack within
+  // the merge distance (one site per crack), or is a new one; a known crack that a site's band
+  // has grown over joins that site's. Returns how many ran through with this reply.
   std::size_t update(const floe::v1::IceStepReply& ice, double t_s);
 
   const std::vector<CrackRecord>& cracks() const { return cracks_; }  // in order along the floe
-  std::size_t through_count() const;
+  // A crack within the merge distance of the floe's ends cuts off a chip: it is listed, but it
+  // makes no piece.
+  bool at_edge(const CrackRecord& c) const;
+  std::size_t through_count() const;  // through the thickness, away from the ends
   // along_m of the first crack through the thickness (the earliest; among simultaneous ones the
   // one nearest the up-wave edge); NaN when none.
   double fracture_length_m() const;
-  // The lengths along the floe of the pieces the through cracks cut it into, up-wave first.
-  std::vector<double> piece_lengths_m(double floe_length_m) const;
+  // The lengths along the floe of the pieces the through cracks cut it into, up-wave first;
+  // empty when the floe's length is unknown.
+  std::vector<double> piece_lengths_m() const;
 
-  void restore(std::vector<CrackRecord> cracks, double merge_m) { cracks_ = std::move(cracks); merge_ = merge_m; }
+  void restore(std::vector<CrackRecord> cracks, double merge_m, double floe_length_m);
   double merge_distance() const { return merge_; }
 
  private:
-  double merge_ = 0.0;
+  bool counts(const CrackRecord& c) const { return c.through() && !at_edge(c); }
+  double merge_ = 0.0, floe_length_ = NAN;
   std::vector<CrackRecord> cracks_;
 };
 

@@ -19,6 +19,7 @@ struct CrackSite {
   // crack runs through the thickness.
   double depth_fraction = 0.0;
   double max_plastic_strain = 0.0;
+  double begin = 0.0, end = 0.0;  // the span of its columns, from the up-wave edge [m]
   bool through() const { return depth_fraction >= 1.0; }
 };
 
