@@ -158,6 +158,9 @@ class Run {
   CrackTracker cracks_;
   std::unique_ptr<TimeSeries> series_;
   std::vector<std::string> fluid_diag_, ice_diag_;
+  // The columns are fixed with the diagnostics' names, from the reply a run starts or resumes
+  // with: a checkpoint of a version whose ice sent no cracks keeps its columns after the resume.
+  bool crack_column_ = false;
   std::vector<std::ptrdiff_t> checkpoint_column_source_;  // empty: the row is already in column order
   std::uint32_t next_snapshot_ = 0;
   std::uint64_t last_snapshot_step_ = UINT64_MAX;
@@ -234,6 +237,7 @@ void Run::collect_diagnostic_names() {
   if (peers_.ice)
     for (const auto& s : state_.ice.diagnostics())
       ice_diag_.push_back(s.name());
+  crack_column_ = reports_cracks();
 }
 
 std::vector<std::string> Run::make_columns() const {
@@ -248,7 +252,7 @@ std::vector<std::string> Run::make_columns() const {
     // chips crushed off a corner or a face included.
     for (const char* k : {"pieces", "broken_bonds", "max_plastic_strain", "heave_m", "fracture_events", "fragments"})
       c.push_back(k);
-    if (reports_cracks()) c.push_back("through_cracks");  // CrackTracker::through_count
+    if (crack_column_) c.push_back("through_cracks");  // CrackTracker::through_count
     if (peers_.fluid) {
       c.push_back("force_x_N");
       c.push_back("force_y_N");
@@ -272,7 +276,7 @@ void Run::record_row() {
     row.push_back(breakup_.heave_m(state_.ice));
     row.push_back(static_cast<double>(breakup_.events().size()));
     row.push_back(state_.ice.pieces());
-    if (reports_cracks()) row.push_back(static_cast<double>(cracks_.through_count()));
+    if (crack_column_) row.push_back(static_cast<double>(cracks_.through_count()));
     if (peers_.fluid) {
       double fx = 0, fy = 0;
       for (double v : state_.fluid.forces_on_ice().fx()) fx += v;

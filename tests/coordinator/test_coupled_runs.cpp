@@ -3,8 +3,11 @@
 
 #include "run_support.hpp"
 
+#include "floe/coordinator/checkpoint_state.hpp"
+
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -171,6 +174,50 @@ TEST(CoupledRun, StopAndResumeIsExact) {
   for (const char* f : {"fluid.bin", "ice.bin", "coordinator.bin"})
     EXPECT_TRUE(slurp(checkpoint_at(a, 60) / f) == slurp(checkpoint_at(b, 60) / f)) << f << " differs after resume";
   EXPECT_EQ(slurp(a / "timeseries.csv"), slurp(b / "timeseries.csv"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+// A checkpoint of an older version, whose ice reported no cracks and whose time series had no
+// crack columns: the resumed run keeps that series' columns, and every value in them is the
+// uninterrupted run's (the rows stay in column order although the replies now carry cracks).
+TEST(CoupledRun, ResumeFromAnOlderVersionsCheckpointKeepsItsColumns) {
+  const fs::path a = scratch("new_version"), b = scratch("old_checkpoint");
+  ASSERT_EQ(run("run " + kCase + " --out " + a.string() + kSmall + " --stop-after 40 --in-process", a.string() + ".log"), 0)
+      << slurp(a.string() + ".log");
+  ASSERT_EQ(run("run " + kCase + " --out " + b.string() + kSmall + " --stop-after 20 --in-process", b.string() + ".log"), 0)
+      << slurp(b.string() + ".log");
+  const fs::path file = checkpoint_at(b, 20) / "coordinator.bin";
+  auto c = floe::coordinator::load_coordinator_checkpoint(file);
+  auto* diagnostics = c.state.ice.mutable_diagnostics();
+  for (int k = diagnostics->size() - 1; k >= 0; --k)
+    if (diagnostics->Get(k).name() == "crack_sites") diagnostics->DeleteSubrange(k, 1);
+  c.state.ice.clear_cracks();
+  for (const std::string drop : {"through_cracks", "ice_crack_sites"}) {
+    const auto at = std::find(c.columns.begin(), c.columns.end(), drop);
+    ASSERT_NE(at, c.columns.end()) << drop;
+    const auto k = at - c.columns.begin();
+    c.columns.erase(at);
+    for (auto& row : c.rows) row.erase(row.begin() + k);
+  }
+  c.cracks.clear();
+  c.crack_merge_distance = 0.0;
+  floe::coordinator::save_coordinator_checkpoint(file, c);
+  ASSERT_EQ(run("run --resume " + b.string() + " --stop-after 20 --in-process --no-progress --no-plots", b.string() + ".log2"),
+            0)
+      << slurp(b.string() + ".log2");
+  const auto old_columns = floe::test::csv_columns(b / "timeseries.csv");
+  const auto new_columns = floe::test::csv_columns(a / "timeseries.csv");
+  EXPECT_EQ(old_columns.size() + 2, new_columns.size());
+  EXPECT_EQ(old_columns.count("through_cracks"), 0u);
+  for (const auto& [name, values] : old_columns) {
+    ASSERT_EQ(new_columns.count(name), 1u) << name;
+    const auto& uninterrupted = new_columns.at(name);
+    ASSERT_EQ(values.size(), uninterrupted.size()) << name;
+    for (std::size_t k = 0; k < values.size(); ++k)
+      EXPECT_TRUE(values[k] == uninterrupted[k] || (std::isnan(values[k]) && std::isnan(uninterrupted[k])))
+          << name << " row " << k << ": " << values[k] << " after the resume, " << uninterrupted[k] << " uninterrupted";
+  }
   fs::remove_all(a);
   fs::remove_all(b);
 }
