@@ -19,8 +19,11 @@
 #          The case files cap n (run.max_substeps): at the Eq. 14-15 default the floe yields in
 #          still water (docs/coupling.md, "Case A's floe in still water"), at D/60 and at D/80.
 # RUN names (default: all): case_a case_b case_a_surface_strength case_b_surface_strength
-#          case_a_no_treatment case_b_no_separation solitary_h015 solitary_h0225 solitary_h030
-#          focused_a005 focused_a0075 focused_a010.
+#          case_a_no_treatment case_a_surface_strength_no_treatment case_b_no_separation
+#          solitary_h015 solitary_h0225 solitary_h030 focused_a005 focused_a0075 focused_a010.
+#          Variants combine: case_a_surface_strength_no_treatment is the surface reading without
+#          the frozen-force treatment. A variant can branch from a kept checkpoint of its base run
+#          taken before its physics mattered (README, "branch a run"; docs/validation-notes.md).
 # A finished run (summary.json "completed" or "stopped") is skipped; one with a checkpoint and no
 # finished summary is resumed (floecoupler run --resume); delete its folder to run it again.
 # FLOE_RUN_ARGS adds options to every run, e.g. FLOE_RUN_ARGS=--in-process.

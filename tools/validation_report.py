@@ -27,9 +27,10 @@ import platform
 import sys
 
 EXPERIMENT = {"case_a": 1.625, "case_b": 0.875}          # Wang et al. (2000), Table 2 (by D)
-PAPER = {"case_a": 1.5675, "case_b": 0.9125, "case_a_no_treatment": 1.462}  # Table 2, Section 5.1.5
+PAPER = {"case_a": 1.5675, "case_b": 0.9125, "case_a_no_treatment": 1.462,  # Table 2, Section 5.1.5
+         "case_a_surface_strength_no_treatment": 1.462}
 REGULAR = ("case_a", "case_b", "case_a_surface_strength", "case_b_surface_strength", "case_a_no_treatment",
-           "case_b_no_separation")
+           "case_a_surface_strength_no_treatment", "case_b_no_separation")
 VARIANTS = ("_no_treatment: run.schedule=per_substep_force (Section 5.1.5); _no_separation: ice.separation=false "
             "(Section 5.1.6); _surface_strength: ice.material.flexural_strength_at=surface, the particles' "
             "strengths scaled by 1 - dx/th so that the floe fails when its surface fibre reaches sigma_f "
