@@ -45,6 +45,10 @@ class FluidAdapter final : public service_kit::SolverAdapter {
     } else {
       solver_.clear_ice();
     }
+    // A force-only request after the first step leaves the fluid as it was: its energies and
+    // probe elevations are those of the last reply (the per-sub-step ablation asks n - 1 times
+    // per macro step, and the serial energy sum was a fifth of its cost).
+    if (!req.force_only() || solver_.step_count() == 0) frozen_valid_ = false;
     try {
       if (req.force_only()) {
         // At t = 0 the fluid's own rates must also see the ice; later (the per-sub-step
@@ -70,9 +74,14 @@ class FluidAdapter final : public service_kit::SolverAdapter {
     }
     r->set_dt_bound(solver_.dt_bound());
     r->set_particles(solver_.particle_count());
-    const auto probes = solver_.probe_elevations();
+    if (!frozen_valid_) {
+      probes_ = solver_.probe_elevations();
+      energies_ = solver_.energies();
+      frozen_valid_ = true;
+    }
+    const auto& probes = probes_;
     for (std::size_t k = 0; k < probes.size(); ++k) add(*r, "eta_" + std::to_string(k) + "_m", probes[k]);
-    const auto e = solver_.energies();
+    const auto& e = energies_;
     add(*r, "kinetic_energy_J", e.kinetic);
     add(*r, "potential_energy_J", e.potential);
     add(*r, "total_energy_J", e.total());
@@ -92,7 +101,10 @@ class FluidAdapter final : public service_kit::SolverAdapter {
   }
 
   void save(std::ostream& out) const override { solver_.save(out); }
-  void restore(std::istream& in) override { solver_.restore(in); }
+  void restore(std::istream& in) override {
+    solver_.restore(in);
+    frozen_valid_ = false;
+  }
   void write_last_snapshot() override {
     if (!snapshots_.last_folder().empty()) solver_.write_snapshot(snapshots_.series(snapshots_.last_folder(), 0));
   }
@@ -101,6 +113,10 @@ class FluidAdapter final : public service_kit::SolverAdapter {
   fluid::FluidSolver solver_;
   coupling::IceState ice_;
   service_kit::SnapshotFolders snapshots_{"fluid"};
+  // The last reply's probe elevations and energies, valid while the fluid has not moved since.
+  bool frozen_valid_ = false;
+  std::vector<double> probes_;
+  fluid::Energies energies_;
 };
 
 }  // namespace
