@@ -259,6 +259,28 @@ TEST(CoupledRun, SubiteratedScheduleIsExactAcrossProcessesAndResume) {
   fs::remove_all(b);
 }
 
+// Section 5.1.5's ablation re-evaluates the force on the ice after every sub-step (n - 1
+// force-only requests per macro step, whose energies and probes the fluid service reuses): the
+// multi-process run, the in-process run and a run stopped and resumed give the same bits.
+TEST(CoupledRun, PerSubstepForceScheduleIsExactAcrossProcessesAndResume) {
+  const std::string per = kSmall + " --set run.schedule=per_substep_force";
+  const fs::path a = scratch("per_services"), b = scratch("per_resumed");
+  ASSERT_EQ(run("run " + kCase + " --out " + a.string() + per + " --stop-after 20", a.string() + ".log"), 0)
+      << slurp(a.string() + ".log");
+  ASSERT_EQ(run("run " + kCase + " --out " + b.string() + per + " --stop-after 10 --in-process", b.string() + ".log"), 0)
+      << slurp(b.string() + ".log");
+  ASSERT_EQ(run("run --resume " + b.string() + " --stop-after 10 --in-process --no-progress --no-plots", b.string() + ".log2"),
+            0)
+      << slurp(b.string() + ".log2");
+  expect_same_checkpoints(a, b, 20, "");
+  EXPECT_EQ(slurp(a / "timeseries.csv"), slurp(b / "timeseries.csv"));
+  const auto series = floe::test::csv_columns(a / "timeseries.csv");
+  ASSERT_EQ(series.count("n"), 1u);
+  EXPECT_GT(*std::max_element(series.at("n").begin(), series.at("n").end()), 1.0) << "no sub-steps to re-evaluate the force over";
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 // Eqs. 14-15: at every macro step n is the largest integer with n dt_I within the fluid's
 // bound reported after the previous step (or 1 with the fluid's bound when that is smaller).
 // n = floor(Eq. 15 bound / Eq. 14 bound), and within the frozen-force bound where that is lower
