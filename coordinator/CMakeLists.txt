@@ -14,6 +14,7 @@ add_library(floe_coordinator
   src/replay.cpp
   src/run.cpp
   src/schedule.cpp
+  src/stop_rules.cpp
   src/sweep.cpp
   src/serve.cpp
 )

@@ -7,7 +7,10 @@
 #          2 cores (`floecoupler check cases/paper/case_a.yaml`).
 # reduced: the paper's dx (D/80) in a 21 D tank with the floe 8 D from the paddle (1.6
 #          wavelengths of case A), a 5 D sponge from 16 D, a 2-period ramp for the regular waves,
-#          and each run ended 3 sqrt(D/g) after its first fracture. Measured in session 8: 69 ms
+#          and each run ended 3 sqrt(D/g) after its first fracture or, regular and solitary waves,
+#          6 sqrt(D/g) (about a period) after its first crack through the thickness by the paper's
+#          strain criterion: at D/80 the 4-row floes' pieces part long after that, if at all in
+#          the run (docs/validation-notes.md, session 12). Measured in session 8: 69 ms
 #          per macro step for case B (~4 h to t = 60, 2.2 h to the first full-height wave at
 #          the floe); case A and the focused groups take 3.3-4 h; a solitary case (16 D tank) about
 #          1.5-1.9 h (`floecoupler check`, session 11). A
@@ -68,7 +71,7 @@ reduced_sets() {  # run name -> the reduced profile's --set arguments
                 --set "run.keep_checkpoints_every=10000")  # branch points, about 3 sqrt(D/g) apart
   case $base in
     case_*) common+=(--set "fluid.wavemaker.ramp_periods=2" --set "run.t_end=60 sqrt(D/g)"
-                     --set "fluid.probes=[4 D, 7.5 D]") ;;
+                     --set "fluid.probes=[4 D, 7.5 D]" --set "run.stop_after_crack=6 sqrt(D/g)") ;;
     # Goring's crest passes x at t = start + (3.8 D / K + x) / c, K = sqrt(3H / 4D), c = sqrt(g (D + H)):
     # it leaves the floe's far end (11.75 D) at t = 26.5, 24.0 and 22.3 for H = 0.15, 0.225 and
     # 0.3 D; each run goes on 5 sqrt(D/g) beyond. Nothing comes back from down-wave before that,
@@ -76,6 +79,7 @@ reduced_sets() {  # run name -> the reduced profile's --set arguments
     solitary_*) local end=28
                 case $base in solitary_h015) end=32 ;; solitary_h0225) end=29 ;; esac
                 common+=(--set "run.t_end=$end sqrt(D/g)" --set "fluid.probes=[4 D, 7.5 D]"
+                         --set "run.stop_after_crack=6 sqrt(D/g)"
                          --set "fluid.tank.length=16 D" --set "fluid.water.length=16 D"
                          --set "fluid.sponge.length=3.5 D") ;;
     focused_*) common+=(--set "fluid.wavemaker.x_focus=10 D" --set "fluid.wavemaker.t_focus=41 sqrt(D/g)"

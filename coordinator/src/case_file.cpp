@@ -82,6 +82,7 @@ RunSettings read_run(const config::Section& root) {
   r.depth_m = run.non_negative("depth", root.depth_unit());  // default: units.D
   r.gravity = root.gravity_unit();
   r.stop_after_fracture_s = run.non_negative("stop_after_fracture", 0.0);
+  r.stop_after_crack_s = run.non_negative("stop_after_crack", 0.0);
   r.stop_at_plastic_strain = run.non_negative("stop_at_plastic_strain", 0.0);
   const long hb = run.integer("heartbeat_ms", 500);
   const long to = run.integer("timeout_ms", 5000);

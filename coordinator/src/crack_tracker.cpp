@@ -93,6 +93,13 @@ double CrackTracker::fracture_length_m() const {
   return first ? first->along_m : NAN;
 }
 
+double CrackTracker::first_through_t_s() const {
+  double t = NAN;
+  for (const auto& c : cracks_)
+    if (counts(c)) t = earliest(t, c.through_t_s);
+  return t;
+}
+
 std::vector<double> CrackTracker::piece_lengths_m() const {
   std::vector<double> lengths;
   if (std::isnan(floe_length_)) return lengths;

@@ -30,6 +30,7 @@
 #include "floe/coordinator/peer.hpp"
 #include "floe/coordinator/progress.hpp"
 #include "floe/coordinator/schedule.hpp"
+#include "floe/coordinator/stop_rules.hpp"
 #include "floe/fluid/wavemaker.hpp"
 #include "floe/fluid_service/handler.hpp"
 #include "floe/ice_service/handler.hpp"
@@ -651,17 +652,11 @@ int Run::execute() {
         checkpoint();
       progress.update({state_.time_s, case_.run.t_end_s, state_.macro_step, state_.n, state_.fluid.particles(),
                        static_cast<std::uint64_t>(state_.ice.ice().id_size()), static_cast<std::uint32_t>(breakup_.pieces_across())});
-      // A breakup study needs the run only until shortly after the floe broke (Section 5.1.1).
-      if (case_.run.stop_after_fracture_s > 0 && !breakup_.events().empty() &&
-          state_.time_s >= breakup_.events().front().t_s + case_.run.stop_after_fracture_s) {
-        ended_by_ = "run.stop_after_fracture after the first fracture";
-        break;
-      }
-      // A sweep for the smallest breaking height needs only to know that the floe yielded.
-      if (case_.run.stop_at_plastic_strain > 0 && peers_.ice &&
-          state_.ice.max_plastic_strain() >= case_.run.stop_at_plastic_strain) {
-        ended_by_ = "run.stop_at_plastic_strain when the floe's largest plastic strain reached it";
-        break;
+      if (peers_.ice) {
+        const BreakupSoFar so_far{breakup_.events().empty() ? NAN : breakup_.events().front().t_s,
+                                  cracks_.first_through_t_s(), state_.ice.max_plastic_strain()};
+        ended_by_ = stop_rule_met(case_.run, state_.time_s, so_far);
+        if (!ended_by_.empty()) break;
       }
       const bool step_limit =
           opt_.stop_after_steps > 0 && state_.macro_step - first_step >= static_cast<std::uint64_t>(opt_.stop_after_steps);

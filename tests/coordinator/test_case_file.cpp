@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "floe/coordinator/case_file.hpp"
+#include "floe/coordinator/stop_rules.hpp"
 
 using floe::config::CaseError;
 using floe::coordinator::load_case;
@@ -87,4 +88,28 @@ TEST(CaseFile, NondimensionalTimeUsesTheCasesOwnUnits) {
   const auto earth = load_case_text("units: {D: 0.4}\nrun: {t_end: 1}\n" + kFluid, "e.yaml");
   EXPECT_DOUBLE_EQ(earth.run.time_unit_s(), std::sqrt(0.4 / 9.81));
   EXPECT_EQ(load_case_text("run: {t_end: 1}\n" + kFluid, "none.yaml").run.time_unit_s(), 0.0);
+}
+
+// run.stop_after_crack ends a run this long after the first crack through the thickness; the
+// separation rule and the plastic-strain rule keep their own triggers, and each names its key.
+TEST(StopRules, EachRuleEndsTheRunByItsOwnTrigger) {
+  using floe::coordinator::BreakupSoFar;
+  using floe::coordinator::stop_rule_met;
+  const auto c = load_case_text("units: {D: 0.4}\nrun: {t_end: 60 sqrt(D/g), stop_after_crack: 6 sqrt(D/g), "
+                                "stop_after_fracture: 3 sqrt(D/g)}\n" + kFluid, "c.yaml");
+  const double unit = std::sqrt(0.4 / 9.81);
+  EXPECT_NEAR(c.run.stop_after_crack_s, 6 * unit, 1e-12);
+  const BreakupSoFar none{NAN, NAN, 0.0};
+  EXPECT_EQ(stop_rule_met(c.run, 59 * unit, none), "");
+  const BreakupSoFar cracked{NAN, 34 * unit, 0.8};
+  EXPECT_EQ(stop_rule_met(c.run, 39.9 * unit, cracked), "");
+  EXPECT_EQ(stop_rule_met(c.run, 40.0 * unit, cracked), "run.stop_after_crack after the first crack through the thickness");
+  const BreakupSoFar parted{36 * unit, 34 * unit, 0.8};
+  EXPECT_EQ(stop_rule_met(c.run, 39.0 * unit, parted), "run.stop_after_fracture after the first fracture");
+  auto sweep = c.run;
+  sweep.stop_after_crack_s = sweep.stop_after_fracture_s = 0.0;
+  sweep.stop_at_plastic_strain = 0.1;
+  EXPECT_EQ(stop_rule_met(sweep, 40.0 * unit, parted), "run.stop_at_plastic_strain when the floe's largest plastic strain reached it");
+  EXPECT_EQ(stop_rule_met(sweep, 40.0 * unit, BreakupSoFar{NAN, NAN, 0.09}), "");
+  EXPECT_THROW(load_case_text("run: {t_end: 1, stop_after_crack: -1}\n" + kFluid, "bad.yaml"), floe::config::CaseError);
 }

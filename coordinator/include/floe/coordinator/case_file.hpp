@@ -46,6 +46,8 @@ struct RunSettings {
   // sqrt(D/g) in s, the time unit of the nondimensional outputs (0 without a depth).
   double time_unit_s() const { return depth_m > 0 ? std::sqrt(depth_m / gravity) : 0.0; }
   double stop_after_fracture_s = 0.0;  // end the run this long after the first fracture (0: off)
+  // ... after the first crack through the thickness by the strain indicator (0: off)
+  double stop_after_crack_s = 0.0;
   double stop_at_plastic_strain = 0.0;  // end it once the floe's largest eps_p reaches this (0: off)
   std::uint32_t heartbeat_ms = 500;
   std::uint32_t timeout_ms = 5000;

@@ -42,6 +42,7 @@ class CrackTracker {
   // along_m of the first crack through the thickness (the earliest; among simultaneous ones the
   // one nearest the up-wave edge); NaN when none.
   double fracture_length_m() const;
+  double first_through_t_s() const;  // when that crack ran through; NaN when none has
   // The lengths along the floe of the pieces the through cracks cut it into, up-wave first;
   // empty when the floe's length is unknown.
   std::vector<double> piece_lengths_m() const;
