@@ -40,7 +40,7 @@ bin=${FLOECOUPLER:-$here/build/release/bin/floecoupler}
 [[ -x $bin ]] || { echo "run_paper_validation: $bin not built (cmake --preset release && cmake --build --preset release)" >&2; exit 2; }
 case $profile in paper|reduced) ;; *) echo "run_paper_validation: profile '$profile': expected paper or reduced" >&2; exit 2;; esac
 all=(case_a case_b case_b_surface_strength case_a_surface_strength solitary_h015 solitary_h030 solitary_h0225
-     case_b_no_separation case_a_no_treatment
+     case_b_no_separation case_a_no_treatment case_a_surface_strength_no_treatment
      focused_a005 focused_a0075 focused_a010)
 (( $# > 0 )) && all=("$@")
 mkdir -p "$runs"
@@ -54,12 +54,21 @@ case_file() {  # run name -> case file
   echo "$here/cases/paper/$(base_case "$1").yaml"
 }
 
-variant_sets() {  # run name -> the variant's --set arguments
-  case $1 in
-    *_no_treatment) echo "--set run.schedule=per_substep_force" ;;
-    *_no_separation) echo "--set ice.separation=false" ;;
-    *_surface_strength) echo "--set ice.material.flexural_strength_at=surface" ;;
-  esac
+variant_sets() {  # run name -> the variant's --set arguments; variants combine
+  local sets=()
+  if [[ $1 == *_surface_strength* ]]; then sets+=(--set ice.material.flexural_strength_at=surface); fi
+  if [[ $1 == *_no_treatment ]]; then sets+=(--set run.schedule=per_substep_force); fi
+  if [[ $1 == *_no_separation ]]; then sets+=(--set ice.separation=false); fi
+  echo "${sets[*]}"
+}
+
+# Regular and solitary waves of the reduced profile end 6 sqrt(D/g) after the first crack
+# through the thickness; also set on a resume, for folders started before the key existed.
+crack_stop=(--set "run.stop_after_crack=6 sqrt(D/g)")
+stops_after_crack() {
+  local base
+  base=$(base_case "$1")
+  [[ $profile == reduced && ( $base == case_* || $base == solitary_* ) ]]
 }
 
 reduced_sets() {  # run name -> the reduced profile's --set arguments
@@ -71,7 +80,7 @@ reduced_sets() {  # run name -> the reduced profile's --set arguments
                 --set "run.keep_checkpoints_every=10000")  # branch points, about 3 sqrt(D/g) apart
   case $base in
     case_*) common+=(--set "fluid.wavemaker.ramp_periods=2" --set "run.t_end=60 sqrt(D/g)"
-                     --set "fluid.probes=[4 D, 7.5 D]" --set "run.stop_after_crack=6 sqrt(D/g)") ;;
+                     --set "fluid.probes=[4 D, 7.5 D]") ;;
     # Goring's crest passes x at t = start + (3.8 D / K + x) / c, K = sqrt(3H / 4D), c = sqrt(g (D + H)):
     # it leaves the floe's far end (11.75 D) at t = 26.5, 24.0 and 22.3 for H = 0.15, 0.225 and
     # 0.3 D; each run goes on 5 sqrt(D/g) beyond. Nothing comes back from down-wave before that,
@@ -79,7 +88,6 @@ reduced_sets() {  # run name -> the reduced profile's --set arguments
     solitary_*) local end=28
                 case $base in solitary_h015) end=32 ;; solitary_h0225) end=29 ;; esac
                 common+=(--set "run.t_end=$end sqrt(D/g)" --set "fluid.probes=[4 D, 7.5 D]"
-                         --set "run.stop_after_crack=6 sqrt(D/g)"
                          --set "fluid.tank.length=16 D" --set "fluid.water.length=16 D"
                          --set "fluid.sponge.length=3.5 D") ;;
     focused_*) common+=(--set "fluid.wavemaker.x_focus=10 D" --set "fluid.wavemaker.t_focus=41 sqrt(D/g)"
@@ -101,12 +109,14 @@ for name in "${all[@]}"; do
     # The variant's sets again: a variant folder may start from another run's checkpoint taken
     # before the variant's physics mattered (docs/validation-notes.md, session 9).
     cmd=("$bin" run --resume "$out" --no-progress "${extra[@]}" "${user_args[@]}")
+    if stops_after_crack "$name"; then cmd+=("${crack_stop[@]}"); fi
   else
     rm -rf "$out" "$runs/$name.legs"
     args=()
     if [[ $profile == reduced ]]; then mapfile -t args < <(reduced_sets "$name"); fi
     echo "run_paper_validation: $name ($profile) -> $out"
     cmd=("$bin" run "$(case_file "$name")" --out "$out" --no-progress "${args[@]}" "${extra[@]}" "${user_args[@]}")
+    if stops_after_crack "$name"; then cmd+=("${crack_stop[@]}"); fi
   fi
   start=$(date +%s)
   rc=0

@@ -54,7 +54,7 @@ std::size_t CrackTracker::update(const floe::v1::IceStepReply& ice, double t_s) 
     for (std::size_t r = 0; r < nr; ++r)  // known cracks the band has grown over join it
       if (!claimed[r] && !drop[r] && cracks_[r].along_m >= site.begin_m() && cracks_[r].along_m <= site.end_m()) {
         c.first_t_s = std::min(c.first_t_s, cracks_[r].first_t_s);
-        c.through_t_s = earliest(c.through_t_s, cracks_[r].through_t_s);
+        c.through_t_s = earliest(c.through_t_s, cracks_[r].through_t_s);  // NaN for a chip: never dated
         drop[r] = 1;
       }
   }
@@ -65,9 +65,10 @@ std::size_t CrackTracker::update(const floe::v1::IceStepReply& ice, double t_s) 
     c.along_m = site.along_m();
     c.depth_fraction = site.depth_fraction();
     c.max_plastic_strain = site.max_plastic_strain();
-    if (!c.through() && site.depth_fraction() >= 1.0) {
+    // Dated only away from the ends: a chip that the band later reaches inward is dated then.
+    if (!c.through() && site.depth_fraction() >= 1.0 && !at_edge(c)) {
       c.through_t_s = t_s;
-      if (!at_edge(c)) ++went_through;
+      ++went_through;
     }
   }
   std::vector<CrackRecord> kept;

@@ -102,8 +102,8 @@ class FluidAdapter final : public service_kit::SolverAdapter {
 
   void save(std::ostream& out) const override { solver_.save(out); }
   void restore(std::istream& in) override {
-    solver_.restore(in);
     frozen_valid_ = false;
+    solver_.restore(in);
   }
   void write_last_snapshot() override {
     if (!snapshots_.last_folder().empty()) solver_.write_snapshot(snapshots_.series(snapshots_.last_folder(), 0));

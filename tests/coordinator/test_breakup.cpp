@@ -188,7 +188,7 @@ TEST(Cracks, AppearThenRunThroughTheThickness) {
   EXPECT_NEAR(lengths[0], 0.6775, 1e-12);
   EXPECT_NEAR(lengths[1], 1.2 - 0.6775, 1e-12);
   EXPECT_NEAR(lengths[2], 0.3, 1e-12);
-  // The same reply again changes nothing (a resume re-applies its checkpoint's reply).
+  // The same reply again changes nothing: the tracker is a function of the replies' sites.
   const auto before = t.cracks();
   EXPECT_EQ(t.update(cracked({{0.6725 + kDx, 1.0, 0.35}, {1.2, 1.0, 0.2}}), 4.5), 0u);
   ASSERT_EQ(t.cracks().size(), 2u);
@@ -207,17 +207,21 @@ TEST(Cracks, FractureLengthIsToTheFirstThroughInTime) {
 // depth, even though both lie within the merge distance of either.
 TEST(Cracks, TwoNearSitesStayTwoCracks) {
   auto t = tracker();
+  t.update(cracked({{0.715, 0.25, 0.1}}), 0.5);
   t.update(cracked({{0.70, 1.0, 0.3}, {0.715, 0.25, 0.1}}), 1.0);
   t.update(cracked({{0.70, 1.0, 0.3}, {0.715, 0.25, 0.1}}), 2.0);
   ASSERT_EQ(t.cracks().size(), 2u);
+  EXPECT_EQ(t.cracks()[0].first_t_s, 1.0);
+  EXPECT_EQ(t.cracks()[1].first_t_s, 0.5);
   EXPECT_EQ(t.cracks()[0].depth_fraction, 1.0);
   EXPECT_EQ(t.cracks()[1].depth_fraction, 0.25);
   EXPECT_EQ(t.through_count(), 1u);
   EXPECT_NEAR(t.fracture_length_m(), 0.70, 1e-12);
-  // The gap fills in: one band over both. One crack, dated from the earlier, no sliver piece.
+  // The gap fills in: one band over both, nearer the partial one. One crack: it appeared with
+  // the partial one and ran through with the other; no sliver piece.
   t.update(cracked({{0.708, 1.0, 0.4, 0.69, 0.725}}), 3.0);
   ASSERT_EQ(t.cracks().size(), 1u);
-  EXPECT_EQ(t.cracks()[0].first_t_s, 1.0);
+  EXPECT_EQ(t.cracks()[0].first_t_s, 0.5);
   EXPECT_EQ(t.cracks()[0].through_t_s, 1.0);
   EXPECT_EQ(t.piece_lengths_m().size(), 2u);
 }
@@ -233,4 +237,11 @@ TEST(Cracks, ACrushedEndIsNoPiece) {
   EXPECT_TRUE(std::isnan(t.fracture_length_m()));
   ASSERT_EQ(t.piece_lengths_m().size(), 1u);
   EXPECT_EQ(t.piece_lengths_m()[0], kFloe);
+  // A band grown inward from the crushed end over the old chip is dated when it is through away
+  // from the end, not when the chip was.
+  EXPECT_EQ(t.update(cracked({{0.025, 1.0, 0.6, 0.0, 0.04}}), 2.0), 1u);
+  ASSERT_EQ(t.cracks().size(), 2u);
+  EXPECT_EQ(t.cracks()[0].through_t_s, 2.0);
+  EXPECT_EQ(t.cracks()[0].first_t_s, 1.0);
+  EXPECT_NEAR(t.fracture_length_m(), 0.025, 1e-12);
 }

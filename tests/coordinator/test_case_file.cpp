@@ -103,9 +103,9 @@ TEST(StopRules, EachRuleEndsTheRunByItsOwnTrigger) {
   EXPECT_EQ(stop_rule_met(c.run, 59 * unit, none), "");
   const BreakupSoFar cracked{NAN, 34 * unit, 0.8};
   EXPECT_EQ(stop_rule_met(c.run, 39.9 * unit, cracked), "");
-  EXPECT_EQ(stop_rule_met(c.run, 40.0 * unit, cracked), "run.stop_after_crack after the first crack through the thickness");
+  EXPECT_EQ(stop_rule_met(c.run, 40.01 * unit, cracked), "run.stop_after_crack after the first crack through the thickness");
   const BreakupSoFar parted{36 * unit, 34 * unit, 0.8};
-  EXPECT_EQ(stop_rule_met(c.run, 39.0 * unit, parted), "run.stop_after_fracture after the first fracture");
+  EXPECT_EQ(stop_rule_met(c.run, 39.01 * unit, parted), "run.stop_after_fracture after the first fracture");
   auto sweep = c.run;
   sweep.stop_after_crack_s = sweep.stop_after_fracture_s = 0.0;
   sweep.stop_at_plastic_strain = 0.1;

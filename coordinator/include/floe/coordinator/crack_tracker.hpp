@@ -16,7 +16,8 @@ struct CrackRecord {
   double depth_fraction = 0.0;   // latest share of the thickness it runs through
   double max_plastic_strain = 0.0;
   double first_t_s = 0.0;        // when it first passed the strain indicator
-  double through_t_s = NAN;      // when it first ran through the thickness; NaN: not yet
+  double through_t_s = NAN;      // when it first ran through the thickness away from the floe's
+                                 // ends; NaN: not yet (a chip at an end is never dated)
   bool through() const { return !std::isnan(through_t_s); }
 };
 
@@ -36,7 +37,7 @@ class CrackTracker {
 
   const std::vector<CrackRecord>& cracks() const { return cracks_; }  // in order along the floe
   // A crack within the merge distance of the floe's ends cuts off a chip: it is listed, but it
-  // makes no piece.
+  // is not dated through and makes no piece.
   bool at_edge(const CrackRecord& c) const;
   std::size_t through_count() const;  // through the thickness, away from the ends
   // along_m of the first crack through the thickness (the earliest; among simultaneous ones the
