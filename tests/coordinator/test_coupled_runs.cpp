@@ -241,44 +241,40 @@ TEST(CoupledRun, KeptCheckpointBranchesRepeatTheRun) {
   fs::remove_all(b);
 }
 
-// The subiterated schedule repeats each macro step from the services' saved state: the
-// multi-process run, the in-process run and a run stopped and resumed still give the same bits.
-TEST(CoupledRun, SubiteratedScheduleIsExactAcrossProcessesAndResume) {
-  const std::string sub = kSmall + " --set run.schedule=subiterated";
-  const fs::path a = scratch("sub_services"), b = scratch("sub_resumed");
-  ASSERT_EQ(run("run " + kCase + " --out " + a.string() + sub + " --stop-after 20", a.string() + ".log"), 0)
-      << slurp(a.string() + ".log");
-  ASSERT_EQ(run("run " + kCase + " --out " + b.string() + sub + " --stop-after 10 --in-process", b.string() + ".log"), 0)
-      << slurp(b.string() + ".log");
-  ASSERT_EQ(run("run --resume " + b.string() + " --stop-after 10 --in-process --no-progress --no-plots", b.string() + ".log2"),
-            0)
-      << slurp(b.string() + ".log2");
-  expect_same_checkpoints(a, b, 20, "");
-  EXPECT_EQ(slurp(a / "timeseries.csv"), slurp(b / "timeseries.csv"));
+// 20 macro steps of a schedule over the services, against 10 in-process, stopped, and 10 more
+// resumed: the same checkpoint bits and the same time series. Returns the first run's series.
+std::map<std::string, std::vector<double>> expect_schedule_exact(const std::string& schedule) {
+  const std::string sets = kSmall + " --set run.schedule=" + schedule;
+  const fs::path a = scratch(schedule + "_services"), b = scratch(schedule + "_resumed");
+  std::map<std::string, std::vector<double>> series;
+  [&] {
+    ASSERT_EQ(run("run " + kCase + " --out " + a.string() + sets + " --stop-after 20", a.string() + ".log"), 0)
+        << slurp(a.string() + ".log");
+    ASSERT_EQ(run("run " + kCase + " --out " + b.string() + sets + " --stop-after 10 --in-process", b.string() + ".log"), 0)
+        << slurp(b.string() + ".log");
+    ASSERT_EQ(run("run --resume " + b.string() + " --stop-after 10 --in-process --no-progress --no-plots", b.string() + ".log2"),
+              0)
+        << slurp(b.string() + ".log2");
+    expect_same_checkpoints(a, b, 20, " (" + schedule + ")");
+    EXPECT_EQ(slurp(a / "timeseries.csv"), slurp(b / "timeseries.csv"));
+    series = floe::test::csv_columns(a / "timeseries.csv");
+  }();
   fs::remove_all(a);
   fs::remove_all(b);
+  return series;
 }
+
+// The subiterated schedule repeats each macro step from the services' saved state: the
+// multi-process run, the in-process run and a run stopped and resumed still give the same bits.
+TEST(CoupledRun, SubiteratedScheduleIsExactAcrossProcessesAndResume) { expect_schedule_exact("subiterated"); }
 
 // Section 5.1.5's ablation re-evaluates the force on the ice after every sub-step (n - 1
 // force-only requests per macro step, whose energies and probes the fluid service reuses): the
-// multi-process run, the in-process run and a run stopped and resumed give the same bits.
+// same bits across processes, in-process and across a resume.
 TEST(CoupledRun, PerSubstepForceScheduleIsExactAcrossProcessesAndResume) {
-  const std::string per = kSmall + " --set run.schedule=per_substep_force";
-  const fs::path a = scratch("per_services"), b = scratch("per_resumed");
-  ASSERT_EQ(run("run " + kCase + " --out " + a.string() + per + " --stop-after 20", a.string() + ".log"), 0)
-      << slurp(a.string() + ".log");
-  ASSERT_EQ(run("run " + kCase + " --out " + b.string() + per + " --stop-after 10 --in-process", b.string() + ".log"), 0)
-      << slurp(b.string() + ".log");
-  ASSERT_EQ(run("run --resume " + b.string() + " --stop-after 10 --in-process --no-progress --no-plots", b.string() + ".log2"),
-            0)
-      << slurp(b.string() + ".log2");
-  expect_same_checkpoints(a, b, 20, "");
-  EXPECT_EQ(slurp(a / "timeseries.csv"), slurp(b / "timeseries.csv"));
-  const auto series = floe::test::csv_columns(a / "timeseries.csv");
+  const auto series = expect_schedule_exact("per_substep_force");
   ASSERT_EQ(series.count("n"), 1u);
   EXPECT_GT(*std::max_element(series.at("n").begin(), series.at("n").end()), 1.0) << "no sub-steps to re-evaluate the force over";
-  fs::remove_all(a);
-  fs::remove_all(b);
 }
 
 // Eqs. 14-15: at every macro step n is the largest integer with n dt_I within the fluid's

@@ -13,6 +13,17 @@
 
 using namespace floe::coordinator;
 
+namespace {
+std::string read_bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+void write_bytes(const std::filesystem::path& file, const std::string& bytes) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << bytes;
+}
+}  // namespace
+
 TEST(Json, EscapesAndNests) {
   Json j = Json::object();
   j.set("status", Json::string("failed \"x\"\n"));
@@ -69,17 +80,10 @@ TEST(CoordinatorCheckpoint, VersionTwoLoadsWithoutCracks) {
   c.next_output_s = 0.75;
   const auto file = std::filesystem::temp_directory_path() / "floe_ckpt_v2_test.bin";
   save_coordinator_checkpoint(file, c);
-  std::string bytes;
-  {
-    std::ifstream in(file, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), {});
-  }
+  std::string bytes = read_bytes(file);
   bytes[7] = '2';
   bytes.resize(bytes.size() - 16);  // the crack merge distance and the crack count (0)
-  {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    out << bytes;
-  }
+  write_bytes(file, bytes);
   const auto r = load_coordinator_checkpoint(file);
   EXPECT_EQ(r.state.macro_step, 11u);
   EXPECT_EQ(r.next_output_s, 0.75);
@@ -100,20 +104,13 @@ TEST(CoordinatorCheckpoint, VersionOneStillLoads) {
   const auto file = std::filesystem::temp_directory_path() / "floe_ckpt_v1_test.bin";
   save_coordinator_checkpoint(file, c);
   // Rewrite it as version 1: magic ...P1, events without along_m, no initial-x table.
-  std::string bytes;
-  {
-    std::ifstream in(file, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), {});
-  }
+  std::string bytes = read_bytes(file);
   bytes[7] = '1';
   const std::string ice = c.state.ice.SerializeAsString(), fluid = c.state.fluid.SerializeAsString();
   const std::size_t events_at = 8 + 8 + 8 + 8 + 4 + 8 + 8 + (8 + ice.size()) + (8 + fluid.size());
   const std::size_t event_0 = events_at + 8;
   bytes.erase(event_0 + 16, 8 + 8);  // along_m of the one event, and the initial-x count (0)
-  {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    out << bytes;
-  }
+  write_bytes(file, bytes);
   const auto r = load_coordinator_checkpoint(file);
   EXPECT_EQ(r.state.macro_step, 9u);
   ASSERT_EQ(r.events.size(), 1u);
