@@ -412,11 +412,36 @@ def regular_row(name, d):
             f"{pieces_text(s)} | {fmt(d.get('wall_seconds'), 6)} ({d.get('legs')}) | {status_text(s)} |")
 
 
+def linear_theory_lines(cases_dir):
+    """The table of linear hydroelastic theory (tools/hydroelastic_floe.py) for cases A and B as
+    their case files give them, beside the experiment: where the floe's bending envelope peaks."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import hydroelastic_floe
+    lines = ["", "## Linear hydroelastic theory for the same floes (tools/hydroelastic_floe.py)", "",
+             "A free thin elastic plate (plane strain, draft neglected) in the case's incident wave, with the "
+             "waves it reflects and radiates (eigenfunction matching, 40 evanescent modes). It gives where the "
+             "surface stress amplitude peaks along the floe and how large it is at the case's wave height. "
+             "Computed from cases/paper/ when this report is written.", "",
+             "| case file | peak surface stress: x / D (error vs exp.) | experiment | peak / sigma_f | middle / sigma_f "
+             "| reflection R | transmission T |", "|---|---|---|---|---|---|---|"]
+    for base in ("case_a", "case_b"):
+        case = hydroelastic_floe.case_from_yaml(os.path.join(cases_dir, base + ".yaml"))
+        x, stress, sol, i = hydroelastic_floe.bending_envelope(case)
+        D, exp = case["D"], EXPERIMENT[base]
+        xd = x[i] / D
+        lines.append(f"| cases/paper/{base}.yaml | {xd:.3f} ({abs(xd - exp) / exp:.1%}) | {exp} | "
+                     f"{stress[i] / case['sigma_f']:.2f} | {stress[len(x) // 2] / case['sigma_f']:.2f} | "
+                     f"{abs(sol['R']):.3f} | {abs(sol['T']):.3f} |")
+    return lines
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("runs", nargs="*", help="folders of run output folders")
     p.add_argument("--archive", help="folder of the runs' digests, read and updated")
     p.add_argument("--out", default="docs/validation.md")
+    p.add_argument("--cases", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cases", "paper"),
+                   help="the paper's case files, for the linear-theory table (cases/paper)")
     a = p.parse_args()
     if not a.runs and not a.archive:
         p.error("give a RUNS_DIR, an --archive, or both")
@@ -443,6 +468,7 @@ def main():
               "one value per whole period from when the full-height wave passed the farther probe to the first "
               "yield. The piston reflects: what the floe sends back returns as incident wave, so a height ratio "
               "away from 1 says the floe did not see the case's wave."]
+    lines += linear_theory_lines(a.cases)
     lines += ["", "## Solitary waves: first piece length (Section 5.2, Fig. 19)", "",
               "| H / D | pieces (by cracks through the thickness) | first piece length / D (through crack: cut off by a "
               "crack through the thickness, pieces not apart yet) | largest plastic strain, last snapshot: x / D, eps_p at t / sqrt(D/g) | status |",

@@ -11,3 +11,6 @@ set_tests_properties(tools.PlotRun PROPERTIES LABELS unit TIMEOUT 120)
 add_test(NAME tools.WaveReflection
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_wave_reflection.py)
 set_tests_properties(tools.WaveReflection PROPERTIES LABELS unit TIMEOUT 60)
+add_test(NAME tools.HydroelasticFloe
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_hydroelastic_floe.py)
+set_tests_properties(tools.HydroelasticFloe PROPERTIES LABELS unit TIMEOUT 60)

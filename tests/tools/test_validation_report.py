@@ -79,6 +79,13 @@ class SyntheticRuns(unittest.TestCase):
 
 
 class ValidationReport(SyntheticRuns):
+    def test_linear_theory_of_the_case_files_beside_the_experiment(self):
+        # Case B's floe is nearly transparent to its wave: linear theory bends it most at its
+        # middle, 1.000 D, 14.3% beyond the experiment's 0.875 D (tools/hydroelastic_floe.py).
+        rows = [line for line in self.text.splitlines() if line.startswith("| cases/paper/case_b.yaml |")]
+        self.assertEqual(len(rows), 1, self.text)
+        self.assertEqual([c.strip() for c in rows[0].strip("|").split("|")][1:3], ["1.000 (14.3%)", "0.875"])
+
     def test_errors_against_experiment_and_paper(self):
         r = self.row("case_a")
         self.assertEqual(r[1:4], ["D/80", "18 D", "1.7"])

@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""tools/hydroelastic_floe.py: the linear plate-in-waves solution conserves energy, meets its
+free-edge conditions, converges in the number of evanescent modes, goes to open water for a
+vanishing plate and to the floe's own heave for a short stiff one; a case it cannot solve is
+refused by name. Run with Debian's /usr/bin/python3 (numpy, yaml)."""
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+TOOLS = os.path.join(os.path.dirname(__file__), "..", "..", "tools")
+CASES = os.path.join(os.path.dirname(__file__), "..", "..", "cases", "paper")
+sys.path.insert(0, TOOLS)
+import hydroelastic_floe as hf  # noqa: E402
+
+
+class HydroelasticFloe(unittest.TestCase):
+    def test_roots_satisfy_their_dispersion_relations(self):
+        K, h, beta, gamma = 1.8, 0.4, 1.4e-3, 0.0178
+        k = hf.open_water_roots(K, h, 30)
+        np.testing.assert_allclose(k * np.tanh(k * h), K, rtol=1e-10)
+        kap = hf.plate_roots(K, h, beta, gamma, 30)
+        f = kap * np.tanh(kap * h) * (beta * kap**4 + 1 - gamma * K)
+        # The travelling and complex roots to 1e-9; the evanescent ones as far as tan can be
+        # evaluated beside its pole (each in its own branch, (n - 1/2) pi < kappa h < n pi).
+        np.testing.assert_allclose(f[:3], K, rtol=1e-9)
+        np.testing.assert_allclose(f[3:], K, rtol=1e-4)
+        n = np.arange(1, 31)
+        for roots, first in ((k, 1), (kap, 3)):
+            kh = roots[first:].imag * h
+            self.assertTrue(np.all((kh > (n - 0.5) * np.pi) & (kh < n * np.pi)))
+        self.assertTrue(np.all(kap.imag >= 0), "every plate root decays away from its edge")
+        self.assertAlmostEqual(kap[1].real, -kap[2].real)  # the complex pair a + ib, -a + ib
+
+    def test_energy_is_conserved_and_free_edges_hold(self):
+        for name in ("case_a", "case_b"):
+            case = hf.case_from_yaml(os.path.join(CASES, name + ".yaml"))
+            sol = hf.solve(case["L"], case["h"], case["th"], case["E"], case["nu"], case["rho_i"],
+                           case["omega"], 40, g=case["g"])
+            self.assertAlmostEqual(abs(sol["R"]) ** 2 + abs(sol["T"]) ** 2, 1.0, places=10, msg=name)
+            ends = np.array([0.0, case["L"]])
+            scale = np.abs(sol["deflection"](np.linspace(0, case["L"], 101), 2)).max()
+            for d in (2, 3):  # no moment, no shear at either edge
+                self.assertLess(np.abs(sol["deflection"](ends, d)).max(), 1e-9 * scale * case["L"] ** (d - 2))
+
+    def test_bending_envelope_converges_in_the_modes(self):
+        case = hf.case_from_yaml(os.path.join(CASES, "case_a.yaml"))
+        peaks = [hf.bending_envelope(case, m)[1].max() for m in (10, 20, 40)]
+        self.assertLess(abs(peaks[1] - peaks[2]) / peaks[2], 1e-3)
+        self.assertLess(abs(peaks[0] - peaks[2]) / peaks[2], 1e-3)
+
+    def test_a_vanishing_plate_is_open_water(self):
+        sol = hf.solve(1.0, 0.4, 0.001, 1.9e7, 0.3, 1.0, 4.0, 40)
+        self.assertLess(abs(sol["R"]), 1e-4)
+        self.assertAlmostEqual(abs(sol["T"]), 1.0, places=6)
+
+    def test_a_short_stiff_plate_heaves_with_the_wave(self):
+        # Much shorter than the wave and rigid: it rides the wave, amplified only by its own
+        # inertia on the hydrostatic spring, 1 / (1 - m omega^2 / (rho g)).
+        omega, m = 2.0, 890 * 0.02
+        sol = hf.solve(0.1, 0.4, 0.02, 1e9, 0.3, 890, omega, 40)
+        heave = np.abs(sol["deflection"](np.array([0.0, 0.05, 0.1]), 0))
+        np.testing.assert_allclose(heave, 1.0 / (1.0 - m * omega**2 / (1000 * 9.81)), rtol=3e-3)
+
+    def test_a_longer_floe_reflects_more_and_its_peak_leaves_the_middle(self):
+        # Case B's floe (a third of its wavelength) is nearly transparent and bends most at its
+        # middle; case A's (0.78 of its wavelength) reflects and bends most up-wave of it.
+        a = hf.bending_envelope(hf.case_from_yaml(os.path.join(CASES, "case_a.yaml")))
+        b = hf.bending_envelope(hf.case_from_yaml(os.path.join(CASES, "case_b.yaml")))
+        self.assertGreater(abs(a[2]["R"]), 10 * abs(b[2]["R"]))
+        L_a, L_b = a[0][-1], b[0][-1]
+        self.assertLess(a[0][a[3]], 0.48 * L_a)
+        self.assertAlmostEqual(b[0][b[3]] / L_b, 0.5, delta=0.01)
+
+    def test_a_solitary_case_is_refused_by_name(self):
+        out = subprocess.run([sys.executable, os.path.join(TOOLS, "hydroelastic_floe.py"),
+                              os.path.join(CASES, "solitary_h030.yaml")], capture_output=True, text=True)
+        self.assertNotEqual(out.returncode, 0)
+        self.assertIn("fluid.wavemaker.type is 'solitary'; expected regular", out.stderr)
+
+    def test_a_bad_stress_is_named(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "bad.yaml")
+            with open(os.path.join(CASES, "case_b.yaml")) as f:
+                text = f.read().replace("youngs_modulus: 18.5125 MPa", "youngs_modulus: 18.5 GPa")
+            with open(path, "w") as f:
+                f.write(text)
+            out = subprocess.run([sys.executable, os.path.join(TOOLS, "hydroelastic_floe.py"), path],
+                                 capture_output=True, text=True)
+            self.assertNotEqual(out.returncode, 0)
+            self.assertIn("ice.material.youngs_modulus = '18.5 GPa'", out.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
