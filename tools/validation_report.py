@@ -417,21 +417,27 @@ def linear_theory_lines(cases_dir):
     their case files give them, beside the experiment: where the floe's bending envelope peaks."""
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import hydroelastic_floe
+    import numpy as np
     lines = ["", "## Linear hydroelastic theory for the same floes (tools/hydroelastic_floe.py)", "",
              "A free thin elastic plate (plane strain, draft neglected) in the case's incident wave, with the "
              "waves it reflects and radiates (eigenfunction matching, 40 evanescent modes). It gives where the "
-             "surface stress amplitude peaks along the floe and how large it is at the case's wave height. "
+             "surface stress amplitude peaks along the floe and how large it is at the case's wave height, and how "
+             "flat the peak is: the stress at the experiment's breaking point against the peak, and the stretch of "
+             "the floe within 2% of the peak. "
              "Computed from cases/paper/ when this report is written.", "",
              "| case file | peak surface stress: x / D (error vs exp.) | experiment | peak / sigma_f | middle / sigma_f "
-             "| reflection R | transmission T |", "|---|---|---|---|---|---|---|"]
+             "| at the experiment's point / peak | within 2% of the peak: x / D | reflection R | transmission T |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for base in ("case_a", "case_b"):
         case = hydroelastic_floe.case_from_yaml(os.path.join(cases_dir, base + ".yaml"))
         x, stress, sol, i = hydroelastic_floe.bending_envelope(case)
         D, exp = case["D"], EXPERIMENT[base]
         xd = x[i] / D
+        at_exp = float(np.interp(exp * D, x, stress)) / stress[i]
+        band = x[stress >= 0.98 * stress[i]] / D
         lines.append(f"| cases/paper/{base}.yaml | {xd:.3f} ({abs(xd - exp) / exp:.1%}) | {exp} | "
                      f"{stress[i] / case['sigma_f']:.2f} | {stress[len(x) // 2] / case['sigma_f']:.2f} | "
-                     f"{abs(sol['R']):.3f} | {abs(sol['T']):.3f} |")
+                     f"{at_exp:.3f} | {band.min():.2f}-{band.max():.2f} | {abs(sol['R']):.3f} | {abs(sol['T']):.3f} |")
     return lines
 
 
