@@ -30,11 +30,10 @@ from run_folder import depth_and_gravity, length_m, time_s  # noqa: E402
 
 def open_water_roots(K, h, modes):
     """k0 > 0 with k tanh(kh) = K, then i kappa_n with kappa tan(kappa h) = -K, n = 1..modes."""
-    k = max(K, math.sqrt(K / h))
-    for _ in range(100):
-        f = k * math.tanh(k * h) - K
-        k -= f / (math.tanh(k * h) + k * h / math.cosh(k * h) ** 2)
-    roots = [complex(k, 0.0)]
+    hi = 1.0 / h
+    while hi * math.tanh(hi * h) < K:
+        hi *= 2.0
+    roots = [complex(_bisect(lambda k: k * math.tanh(k * h) - K, 0.0, hi), 0.0)]
     for n in range(1, modes + 1):
         roots.append(1j * _evanescent(n, h, lambda q: K / q))
     return np.array(roots)
@@ -44,17 +43,22 @@ def plate_roots(K, h, beta, gamma, modes):
     """The plate-covered roots with Im >= 0: the travelling k0, the two complex roots a + ib and
     -a + ib, then i kappa_n (n = 1..modes). f(k) = k tanh(kh) (beta k^4 + 1 - gamma K) - K."""
     c = 1.0 - gamma * K
+    if c <= 0:
+        raise ValueError(f"the plate's mass per area {gamma:.4g} rho_w m is at or past its heave resonance "
+                         f"(1 - gamma K = {c:.3g}); expected a floe lighter than that at this frequency")
     f = lambda k: k * np.tanh(k * h) * (beta * k**4 + c) - K
+
     def df(k):
         e = np.exp(-2.0 * k * h if k.real >= 0 else 2.0 * k * h)
         sech2 = 4.0 * e / (1.0 + e) ** 2
         return (np.tanh(k * h) + k * h * sech2) * (beta * k**4 + c) + k * np.tanh(k * h) * 4.0 * beta * k**3
-    k0 = _newton(f, df, complex(max(K / c, (K / beta) ** 0.2), 0.0))
-    # For |k| h large the complex pair sits near beta k^4 = -c (the tanh factor near 1).
-    guess = (c / beta) ** 0.25 * np.exp(1j * math.pi / 4)
-    kc = _newton(f, df, guess)
-    if not (kc.imag > 0 and kc.real > 0):
-        raise RuntimeError(f"plate dispersion: complex root {kc} not in the first quadrant")
+
+    # f rises monotonically on k > 0: bracket the travelling root and bisect it.
+    hi = 1.0 / h
+    while f(hi).real < 0:
+        hi *= 2.0
+    k0 = complex(_bisect(lambda k: f(k).real, 0.0, hi), 0.0)
+    kc = _complex_root(f, df, K, beta, c, k0)
     roots = [k0, kc, -np.conj(kc)]
     for n in range(1, modes + 1):
         roots.append(1j * _evanescent(n, h, lambda q: K / (q * (beta * q**4 + c))))
@@ -65,27 +69,62 @@ def plate_roots(K, h, beta, gamma, modes):
     return roots
 
 
+def _complex_root(f, df, K, beta, c, k0):
+    """The one root of the plate dispersion in the open first quadrant. The roots come as +-k and
+    +-conj(k), so each Newton result is folded into the first quadrant. Newton starts from the
+    deep-water quintic's root (tanh = 1: beta k^5 + c k - K = 0) and from a spread of points
+    around the flexural wavenumber (c / beta)^(1/4); every distinct root it finds is kept, and
+    exactly one must be found."""
+    starts = [r for r in np.roots([beta, 0, 0, 0, c, -K]) if r.real > 0 and r.imag > 0]
+    scale = (c / beta) ** 0.25
+    starts += [scale * m * np.exp(1j * a) for m in (0.3, 1.0, 3.0) for a in (0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4)]
+    found = []
+    for z in starts:
+        try:
+            k = _newton(f, df, complex(z))
+        except (RuntimeError, ZeroDivisionError, OverflowError, FloatingPointError):
+            continue
+        k = complex(abs(k.real), abs(k.imag))
+        if k.imag <= 1e-6 * abs(k) or k.real <= 1e-6 * abs(k) or abs(k - k0) <= 1e-6 * abs(k0):
+            continue
+        if not any(abs(k - q) <= 1e-8 * abs(q) for q in found):
+            found.append(k)
+    if len(found) != 1:
+        raise RuntimeError(f"plate dispersion: expected one complex root in the first quadrant, found {found}")
+    return found[0]
+
+
 def _newton(f, df, k):
-    for _ in range(200):
-        step = f(k) / df(k)
-        k = k - step
-        if abs(step) < 1e-14 * abs(k):
-            return complex(k)
+    with np.errstate(all="ignore"):
+        for _ in range(200):
+            step = f(k) / df(k)
+            if not np.isfinite(step):
+                break
+            k = k - step
+            if abs(step) < 1e-14 * abs(k):
+                return complex(k)
     raise RuntimeError(f"Newton did not converge from {k}")
 
 
-def _evanescent(n, h, tan_delta):
-    """kappa = (n pi - delta) / h with tan(delta) = tan_delta(kappa): the n-th root of
-    kappa tan(kappa h) = -(...), found by fixed point on the small offset delta (a bisection on
-    kappa itself loses the digits where tan is steep)."""
-    delta = 0.0
+def _bisect(g, lo, hi):
+    """A root of g in [lo, hi], g(lo) < 0 < g(hi)."""
     for _ in range(200):
-        kappa = (n * math.pi - delta) / h
-        new = math.atan(tan_delta(kappa))
-        if abs(new - delta) < 1e-15:
-            return (n * math.pi - new) / h
-        delta = new
-    raise RuntimeError(f"evanescent root {n} did not converge")
+        mid = 0.5 * (lo + hi)
+        if g(mid) < 0:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def _evanescent(n, h, tan_delta):
+    """kappa = (n pi - delta) / h with tan(delta) = tan_delta(kappa) > 0: the n-th root of
+    kappa tan(kappa h) = -(...), found by bisection on the offset delta in (0, pi/2), where
+    tan(delta) - tan_delta rises from below zero to infinity (a bisection on kappa itself loses
+    the digits where tan is steep)."""
+    g = lambda d: math.tan(d) - tan_delta((n * math.pi - d) / h)
+    delta = _bisect(g, 0.0, 0.5 * math.pi - 1e-12)
+    return (n * math.pi - delta) / h
 
 
 def _depth_products(p, q, h):
@@ -194,25 +233,49 @@ def _stress_pa(value, key):
 
 
 def case_from_yaml(path):
-    """The floe and wave of a regular-wave case file, in SI units."""
+    """The floe and wave of a regular-wave case file, in SI units. Exits naming the key that is
+    missing, unreadable or not positive."""
     tool = "hydroelastic_floe"
     doc = _load_yaml(path, tool)
     D, g = depth_and_gravity(doc, tool, path)
-    try:
-        wm, mat, floe = doc["fluid"]["wavemaker"], doc["ice"]["material"], doc["ice"]["floe"]
-        if wm.get("type") != "regular":
-            sys.exit(f"{tool}: {path}: fluid.wavemaker.type is {wm.get('type')!r}; expected regular")
-        return {"name": doc["run"]["name"], "D": D, "g": g,
-                "L": length_m(floe["length"], D, "ice.floe.length", tool),
-                "th": length_m(floe["thickness"], D, "ice.floe.thickness", tool),
-                "h": length_m(doc["fluid"]["water"]["depth"], D, "fluid.water.depth", tool),
-                "E": _stress_pa(mat["youngs_modulus"], "ice.material.youngs_modulus"),
-                "nu": float(mat["poisson_ratio"]), "rho_i": float(mat["density"]),
-                "sigma_f": _stress_pa(mat["flexural_strength"], "ice.material.flexural_strength"),
-                "A": 0.5 * length_m(wm["height"], D, "fluid.wavemaker.height", tool),
-                "omega": 2.0 * math.pi / time_s(wm["period"], D, g, "fluid.wavemaker.period", tool)}
-    except (KeyError, TypeError) as e:
-        sys.exit(f"{tool}: {path} lacks {e}; expected a regular-wave case (fluid.wavemaker, ice.floe, ice.material)")
+
+    def get(dotted):
+        node = doc
+        for part in dotted.split("."):
+            if not isinstance(node, dict) or node.get(part) is None:
+                sys.exit(f"{tool}: {path} lacks {dotted}; expected a regular-wave case")
+            node = node[part]
+        return node
+
+    def number(dotted, low=0.0, high=math.inf):
+        try:
+            v = float(get(dotted))
+        except (TypeError, ValueError):
+            sys.exit(f"{tool}: {path}: {dotted} = {get(dotted)!r}: expected a number")
+        if not (low < v < high):
+            sys.exit(f"{tool}: {path}: {dotted} = {v:g}: expected a value in ({low:g}, {high:g})")
+        return v
+
+    def positive(key, v):
+        if not v > 0:
+            sys.exit(f"{tool}: {path}: {key} = {get(key)!r}: expected a positive value")
+        return v
+
+    kind = get("fluid.wavemaker.type")
+    if kind != "regular":
+        sys.exit(f"{tool}: {path}: fluid.wavemaker.type is {kind!r}; expected regular")
+    lengths = {k: positive(key, length_m(get(key), D, key, tool)) for k, key in
+               (("L", "ice.floe.length"), ("th", "ice.floe.thickness"), ("h", "fluid.water.depth"),
+                ("H", "fluid.wavemaker.height"))}
+    stresses = {k: positive(key, _stress_pa(get(key), key)) for k, key in
+                (("E", "ice.material.youngs_modulus"), ("sigma_f", "ice.material.flexural_strength"))}
+    period = positive("fluid.wavemaker.period", time_s(get("fluid.wavemaker.period"), D, g,
+                                                       "fluid.wavemaker.period", tool))
+    name = (doc.get("run") or {}).get("name") or os.path.splitext(os.path.basename(path))[0]
+    return {"name": str(name), "D": D, "g": g, "L": lengths["L"], "th": lengths["th"],
+            "h": lengths["h"], "A": 0.5 * lengths["H"], "E": stresses["E"], "sigma_f": stresses["sigma_f"],
+            "nu": number("ice.material.poisson_ratio", 0.0, 0.5), "rho_i": number("ice.material.density"),
+            "omega": 2.0 * math.pi / period}
 
 
 def _load_yaml(path, tool):
@@ -233,7 +296,10 @@ def main(argv=None):
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     args = p.parse_args(argv)
     case = case_from_yaml(args.case)
-    x, stress, sol, i = bending_envelope(case, args.modes)
+    try:
+        x, stress, sol, i = bending_envelope(case, args.modes)
+    except (ValueError, RuntimeError) as e:
+        sys.exit(f"hydroelastic_floe: {args.case}: {e}")
     D = case["D"]
     out = {"case": case["name"], "peak_along_m": float(x[i]), "peak_along_over_D": float(x[i] / D),
            "peak_surface_stress_Pa": float(stress[i]),

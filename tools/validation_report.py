@@ -434,10 +434,12 @@ def linear_theory_lines(cases_dir):
         D, exp = case["D"], EXPERIMENT[base]
         xd = x[i] / D
         at_exp = float(np.interp(exp * D, x, stress)) / stress[i]
-        band = x[stress >= 0.98 * stress[i]] / D
+        near = stress >= 0.98 * stress[i]
+        edges = np.flatnonzero(np.diff(np.concatenate(([0], near.astype(int), [0]))))  # starts, ends
+        band = ", ".join(f"{x[a] / D:.2f}-{x[b - 1] / D:.2f}" for a, b in zip(edges[::2], edges[1::2]))
         lines.append(f"| cases/paper/{base}.yaml | {xd:.3f} ({abs(xd - exp) / exp:.1%}) | {exp} | "
                      f"{stress[i] / case['sigma_f']:.2f} | {stress[len(x) // 2] / case['sigma_f']:.2f} | "
-                     f"{at_exp:.3f} | {band.min():.2f}-{band.max():.2f} | {abs(sol['R']):.3f} | {abs(sol['T']):.3f} |")
+                     f"{at_exp:.3f} | {band} | {abs(sol['R']):.3f} | {abs(sol['T']):.3f} |")
     return lines
 
 

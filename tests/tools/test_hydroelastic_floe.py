@@ -33,10 +33,21 @@ class HydroelasticFloe(unittest.TestCase):
             kh = roots[first:].imag * h
             self.assertTrue(np.all((kh > (n - 0.5) * np.pi) & (kh < n * np.pi)))
         self.assertTrue(np.all(kap.imag >= 0), "every plate root decays away from its edge")
-        self.assertAlmostEqual(kap[1].real, -kap[2].real)  # the complex pair a + ib, -a + ib
+        self.assertTrue(kap[1].real > 0 and kap[1].imag > 0, "the complex root in the first quadrant")
+
+    def test_one_complex_root_from_soft_to_stiff_plates(self):
+        # From a flexural length of 3 cm to 1.5 m (beta^(1/4)) and from long to short waves, the
+        # root finder must land on the one first-quadrant root, not on its mirror images or k0.
+        h, gamma = 0.4, 0.0178
+        for K in (0.5, 2.0, 8.0, 15.0):
+            for flex in (0.03, 0.1, 0.5, 1.5):
+                kap = hf.plate_roots(K, h, flex**4, gamma, 5)
+                k0, kc = kap[0], kap[1]
+                self.assertTrue(kc.real > 0 and kc.imag > 1e-6 * abs(kc), (K, flex, kc))
+                self.assertGreater(abs(kc - k0), 1e-6 * abs(k0))
 
     def test_energy_is_conserved_and_free_edges_hold(self):
-        for name in ("case_a", "case_b"):
+        for name in ("case_a", "case_b", "case_c", "case_d", "case_e", "case_f", "case_g", "case_h", "case_i"):
             case = hf.case_from_yaml(os.path.join(CASES, name + ".yaml"))
             sol = hf.solve(case["L"], case["h"], case["th"], case["E"], case["nu"], case["rho_i"],
                            case["omega"], 40, g=case["g"])
@@ -75,6 +86,10 @@ class HydroelasticFloe(unittest.TestCase):
         self.assertLess(a[0][a[3]], 0.48 * L_a)
         self.assertAlmostEqual(b[0][b[3]] / L_b, 0.5, delta=0.01)
 
+    def test_a_floe_past_its_heave_resonance_is_refused(self):
+        with self.assertRaisesRegex(ValueError, "heave resonance"):
+            hf.solve(1.0, 0.4, 0.5, 1e9, 0.3, 900, 10.0, 10)
+
     def test_a_solitary_case_is_refused_by_name(self):
         out = subprocess.run([sys.executable, os.path.join(TOOLS, "hydroelastic_floe.py"),
                               os.path.join(CASES, "solitary_h030.yaml")], capture_output=True, text=True)
@@ -92,6 +107,24 @@ class HydroelasticFloe(unittest.TestCase):
                                  capture_output=True, text=True)
             self.assertNotEqual(out.returncode, 0)
             self.assertIn("ice.material.youngs_modulus = '18.5 GPa'", out.stderr)
+
+    def test_a_bad_number_or_length_is_named(self):
+        with open(os.path.join(CASES, "case_b.yaml")) as f:
+            text = f.read()
+        for old, new, message in (("poisson_ratio: 0.33", "poisson_ratio: abc",
+                                   "ice.material.poisson_ratio = 'abc': expected a number"),
+                                  ("thickness: 0.05 D", "thickness: 0 D",
+                                   "ice.floe.thickness = '0 D': expected a positive value"),
+                                  ("poisson_ratio: 0.33", "poisson_ratio: 0.7",
+                                   "ice.material.poisson_ratio = 0.7: expected a value in (0, 0.5)")):
+            with tempfile.TemporaryDirectory() as tmp:
+                path = os.path.join(tmp, "bad.yaml")
+                with open(path, "w") as f:
+                    f.write(text.replace(old, new))
+                out = subprocess.run([sys.executable, os.path.join(TOOLS, "hydroelastic_floe.py"), path],
+                                     capture_output=True, text=True)
+                self.assertNotEqual(out.returncode, 0)
+                self.assertIn(message, out.stderr)
 
 
 if __name__ == "__main__":
