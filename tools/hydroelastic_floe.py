@@ -23,10 +23,9 @@ import os
 import sys
 
 import numpy as np
-import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_folder import depth_and_gravity, length_m, time_s  # noqa: E402
+from run_folder import depth_and_gravity, length_m, load_case_file, time_s  # noqa: E402
 
 def open_water_roots(K, h, modes):
     """k0 > 0 with k tanh(kh) = K, then i kappa_n with kappa tan(kappa h) = -K, n = 1..modes."""
@@ -236,7 +235,7 @@ def case_from_yaml(path):
     """The floe and wave of a regular-wave case file, in SI units. Exits naming the key that is
     missing, unreadable or not positive."""
     tool = "hydroelastic_floe"
-    doc = _load_yaml(path, tool)
+    doc = load_case_file(path, tool)
     D, g = depth_and_gravity(doc, tool, path)
 
     def get(dotted):
@@ -276,17 +275,6 @@ def case_from_yaml(path):
             "h": lengths["h"], "A": 0.5 * lengths["H"], "E": stresses["E"], "sigma_f": stresses["sigma_f"],
             "nu": number("ice.material.poisson_ratio", 0.0, 0.5), "rho_i": number("ice.material.density"),
             "omega": 2.0 * math.pi / period}
-
-
-def _load_yaml(path, tool):
-    try:
-        with open(path) as f:
-            doc = yaml.safe_load(f)
-    except (OSError, yaml.YAMLError) as e:
-        sys.exit(f"{tool}: {e}; expected a case file")
-    if not isinstance(doc, dict):
-        sys.exit(f"{tool}: {path} is not a case file (expected a YAML mapping)")
-    return doc
 
 
 def main(argv=None):

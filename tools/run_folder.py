@@ -26,12 +26,16 @@ def read_series(run, needed, tool, expected):
 
 
 def load_case(run, tool):
-    path = os.path.join(run, "case.yaml")
+    return load_case_file(os.path.join(run, "case.yaml"), tool, "the folder of a run (its case.yaml)")
+
+
+def load_case_file(path, tool, expected="a case file"):
+    """The case file at PATH as a dict; exits naming the file when it cannot be read or parsed."""
     try:
         with open(path) as f:
             case = yaml.safe_load(f)
     except (OSError, yaml.YAMLError) as e:
-        sys.exit(f"{tool}: {e}; expected the folder of a run (its case.yaml)")
+        sys.exit(f"{tool}: {e}; expected {expected}")
     if not isinstance(case, dict):
         sys.exit(f"{tool}: {path} is not a case file (expected a YAML mapping)")
     return case
