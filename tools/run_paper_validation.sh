@@ -23,7 +23,7 @@
 #          still water (docs/coupling.md, "Case A's floe in still water"), at D/60 and at D/80.
 # RUN names (default: all): case_a case_b case_a_surface_strength case_b_surface_strength
 #          case_a_no_treatment case_a_surface_strength_no_treatment case_b_no_separation
-#          solitary_h015 solitary_h0225 solitary_h030 focused_a005 focused_a0075 focused_a010.
+#          case_b_surface_strength_beat_phase solitary_h015 solitary_h0225 solitary_h030 focused_a005 focused_a0075 focused_a010.
 #          Variants combine: case_a_surface_strength_no_treatment is the surface reading without
 #          the frozen-force treatment. A variant can branch from a kept checkpoint of its base run
 #          taken before its physics mattered (README, "branch a run"; docs/validation-notes.md).
@@ -41,13 +41,14 @@ bin=${FLOECOUPLER:-$here/build/release/bin/floecoupler}
 case $profile in paper|reduced) ;; *) echo "run_paper_validation: profile '$profile': expected paper or reduced" >&2; exit 2;; esac
 all=(case_a case_b case_b_surface_strength case_a_surface_strength solitary_h015 solitary_h030 solitary_h0225
      case_b_no_separation case_a_no_treatment case_a_surface_strength_no_treatment
-     focused_a005 focused_a0075 focused_a010)
+     case_b_surface_strength_beat_phase focused_a005 focused_a0075 focused_a010)
 (( $# > 0 )) && all=("$@")
 mkdir -p "$runs"
 
-base_case() {  # run name -> its case: case_b_no_separation, case_b_surface_strength -> case_b
-  local base=${1%_no_*}
-  echo "${base%_surface_strength}"
+base_case() {  # run name -> its case: case_b_no_separation, case_b_surface_strength_beat_phase -> case_b
+  local base=$1 v
+  for v in _no_treatment _no_separation _beat_phase _surface_strength; do base=${base/$v/}; done
+  echo "$base"
 }
 
 case_file() {  # run name -> case file
@@ -93,6 +94,14 @@ reduced_sets() {  # run name -> the reduced profile's --set arguments
     focused_*) common+=(--set "fluid.wavemaker.x_focus=10 D" --set "fluid.wavemaker.t_focus=41 sqrt(D/g)"
                         --set "run.t_end=51 sqrt(D/g)" --set "fluid.probes=[5 D, 10 D]") ;;
   esac
+  # _beat_phase (case B only): the floe at the paper's phase of the beat between the bound and
+  # the free second harmonic (2 pi / (k_2 - 2 k) = 6.56 D for case B): the paper's 29 D is 4.42
+  # beats from the paddle, 9.3 D is 1.42; the tank grows by the same 1.3 D, so that the sponge
+  # stays 6 D behind the floe (docs/validation-notes.md, session 13).
+  if [[ $1 == *_beat_phase* ]]; then
+    [[ $base == case_b ]] || { echo "run_paper_validation: $1: _beat_phase is worked out for case_b only" >&2; exit 2; }
+    common+=(--set "ice.floe.left_edge=9.3 D" --set "fluid.tank.length=22.3 D" --set "fluid.water.length=22.3 D")
+  fi
   printf '%s\n' "${common[@]}"
 }
 

@@ -30,11 +30,12 @@ EXPERIMENT = {"case_a": 1.625, "case_b": 0.875}          # Wang et al. (2000), T
 PAPER = {"case_a": 1.5675, "case_b": 0.9125, "case_a_no_treatment": 1.462,  # Table 2, Section 5.1.5
          "case_a_surface_strength_no_treatment": 1.462}
 REGULAR = ("case_a", "case_b", "case_a_surface_strength", "case_b_surface_strength", "case_a_no_treatment",
-           "case_a_surface_strength_no_treatment", "case_b_no_separation")
+           "case_a_surface_strength_no_treatment", "case_b_no_separation", "case_b_surface_strength_beat_phase")
 VARIANTS = ("_no_treatment: run.schedule=per_substep_force (Section 5.1.5); _no_separation: ice.separation=false "
             "(Section 5.1.6); _surface_strength: ice.material.flexural_strength_at=surface, the particles' "
             "strengths scaled by 1 - dx/th so that the floe fails when its surface fibre reaches sigma_f "
-            "(docs/ice-model.md).")
+            "(docs/ice-model.md); _beat_phase (case B): the floe 9.3 D from the paddle, at the paper's phase of "
+            "the beat between the wave's bound and free second harmonics (docs/validation-notes.md, session 13).")
 
 SOLITARY = (("solitary_h015", 0.15), ("solitary_h0225", 0.225), ("solitary_h030", 0.3))
 FOCUSED = (("focused_a005", 0.05), ("focused_a0075", 0.075), ("focused_a010", 0.1))
@@ -45,8 +46,10 @@ SUMMARY_KEYS = ("status", "depth_m", "fracture_length_over_D", "pieces", "piece_
 
 
 def base_case(name):
-    """case_b_no_separation, case_b_surface_strength -> case_b."""
-    return name.split("_no_")[0].removesuffix("_surface_strength")
+    """case_b_no_separation, case_b_surface_strength_beat_phase -> case_b."""
+    for variant in ("_no_treatment", "_no_separation", "_beat_phase", "_surface_strength"):
+        name = name.replace(variant, "")
+    return name
 
 
 def load(runs, name):
