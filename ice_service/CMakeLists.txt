@@ -2,6 +2,7 @@
 add_library(floe_ice
   src/material.cpp
   src/floating_beam.cpp
+  src/hydroelastic_plate.cpp
   src/floe_lattice.cpp
   src/constitutive.cpp
   src/bonds.cpp

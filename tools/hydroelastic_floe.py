@@ -7,7 +7,8 @@ eigenfunction matching at the two edges (Fox & Squire 1994; Kohout & Meylan 2008
 free beam of `floecoupler check` (incident pressure only), this keeps the wave the floe
 reflects and the waves it radiates, so its bending envelope need not be symmetric about the
 floe's middle. It answers where linear theory puts the largest surface stress, and how large
-it is, for a case's floe and wave.
+it is, for a case's floe and wave. `floecoupler check` prints the same model's numbers
+(ice_service/src/hydroelastic_plate.cpp; a test holds the two to each other).
 
     tools/hydroelastic_floe.py cases/paper/case_b.yaml [--modes 40] [--json]
 

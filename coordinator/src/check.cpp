@@ -13,6 +13,7 @@
 #include "floe/fluid_service/handler.hpp"
 #include "floe/fluid/wavemaker.hpp"
 #include "floe/ice/floating_beam.hpp"
+#include "floe/ice/hydroelastic_plate.hpp"
 #include "floe/ice/material.hpp"
 #include "floe/ice_service/handler.hpp"
 
@@ -49,6 +50,19 @@ void print_beam_estimate(const Case& c, std::ostream& out) {
                 1e-3 * b.surface_stress, b.surface_stress / sigma_f, b.x_from_edge, in_depths, fibre_at_yield,
                 ic.floe.rows(ic.dx), surface ? "surface" : "particles");
   out << line;
+  try {
+    const ice::PlateInWaves p = ice::plate_in_waves(beam, 0.5 * fc.wavemaker.height, omega, fc.depth);
+    char at[32] = "";
+    if (c.run.depth_m > 0.0) std::snprintf(at, sizeof at, " (%.2f D)", p.x_from_edge / c.run.depth_m);
+    std::snprintf(line, sizeof line,
+                  "  plate theory  fibre stress %.3g kPa = %.2f sigma_f, %.3g m%s from the up-wave edge (a free\n"
+                  "                elastic plate with the waves it reflects and radiates: R = %.3f, T = %.3f)\n",
+                  1e-3 * p.surface_stress, p.surface_stress / sigma_f, p.x_from_edge, at, p.reflection,
+                  p.transmission);
+    out << line;
+  } catch (const std::exception& e) {
+    out << "  plate theory  not available: " << e.what() << "\n";
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "floe/ice/artificial_stress.hpp"
 #include "floe/ice/constitutive.hpp"
@@ -15,6 +16,7 @@
 #include "floe/ice/reference_configuration.hpp"
 #include "floe/ice/separation.hpp"
 #include "floe/ice/floating_beam.hpp"
+#include "floe/ice/hydroelastic_plate.hpp"
 #include "floe/ice/sfdi.hpp"
 #include "floe/sph/kernel.hpp"
 
@@ -565,6 +567,60 @@ TEST(IceUnit, FloatingBeamLongAndSoftFollowsTheForcedCurvature) {
   const WaveBending w = wave_bending(b, a, k, omega);
   EXPECT_GE(w.surface_stress, forced * 0.999);
   EXPECT_LT(w.surface_stress, forced * 1.5);
+}
+
+// The plate in waves conserves energy, |R|^2 + |T|^2 = 1, and for case A's floe bends most
+// up-wave of its middle, and far less than the free beam says (its own waves carry the rest);
+// case B's floe, a third of a wavelength long, is nearly transparent and bends most at its
+// middle. Values as tools/hydroelastic_floe.py gives them (the same model in Python).
+TEST(IceUnit, PlateInWavesConservesEnergyAndBendsCaseAUpWaveOfItsMiddle) {
+  const double D = 0.4, g = 9.81;
+  struct Case { double E, L, H, T, stress, along_over_D, R; };
+  for (const Case& c : {Case{138.65e6, 3.75 * D, 0.0375 * D, 5.94, 32.24e3, 1.739, 0.300},
+                        Case{18.5125e6, 2.0 * D, 0.1 * D, 7.43, 9.44e3, 1.000, 0.007}}) {
+    FloatingBeam b;
+    b.youngs_modulus = c.E;
+    b.thickness = 0.05 * D;
+    b.length = c.L;
+    const double omega = 2.0 * std::numbers::pi / (c.T * std::sqrt(D / g));
+    const PlateInWaves p = plate_in_waves(b, 0.5 * c.H, omega, D);
+    EXPECT_NEAR(p.reflection * p.reflection + p.transmission * p.transmission, 1.0, 1e-10);
+    EXPECT_NEAR(p.surface_stress / c.stress, 1.0, 1e-3);
+    EXPECT_NEAR(p.x_from_edge / D, c.along_over_D, 0.005);
+    EXPECT_NEAR(p.reflection, c.R, 0.001);
+  }
+  FloatingBeam a;
+  a.youngs_modulus = 138.65e6;
+  a.thickness = 0.05 * D;
+  a.length = 3.75 * D;
+  const double omega = 2.0 * std::numbers::pi / (5.94 * std::sqrt(D / g));
+  const double k = 1.29887 / D;
+  EXPECT_LT(plate_in_waves(a, 0.01, omega, D).surface_stress, 0.7 * wave_bending(a, 0.01, k, omega).surface_stress);
+}
+
+// A plate much shorter than the wave and rigid hardly reflects it, a vanishing plate lets it
+// through, and a floe past its own heave resonance is refused.
+TEST(IceUnit, PlateInWavesLimits) {
+  FloatingBeam stiff;
+  stiff.youngs_modulus = 1e9;
+  stiff.thickness = 0.02;
+  stiff.length = 0.1;
+  const PlateInWaves p = plate_in_waves(stiff, 0.01, 2.0, 0.4);
+  EXPECT_LT(p.reflection, 0.01);
+  FloatingBeam film;
+  film.youngs_modulus = 1.9e7;
+  film.thickness = 0.001;
+  film.length = 1.0;
+  film.ice_density = 1.0;
+  const PlateInWaves f = plate_in_waves(film, 0.01, 4.0, 0.4);
+  EXPECT_LT(f.reflection, 1e-4);
+  EXPECT_NEAR(f.transmission, 1.0, 1e-6);
+  FloatingBeam heavy;
+  heavy.youngs_modulus = 1e9;
+  heavy.thickness = 0.5;
+  heavy.length = 1.0;
+  heavy.ice_density = 900.0;
+  EXPECT_THROW(plate_in_waves(heavy, 0.01, 10.0, 0.4), std::invalid_argument);
 }
 
 TEST(IceUnit, ParsesGroupsAndDefaults) {
