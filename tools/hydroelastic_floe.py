@@ -28,6 +28,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from run_folder import depth_and_gravity, length_m, load_case_file, time_s  # noqa: E402
 
+
 def open_water_roots(K, h, modes):
     """k0 > 0 with k tanh(kh) = K, then i kappa_n with kappa tan(kappa h) = -K, n = 1..modes."""
     hi = 1.0 / h
@@ -205,8 +206,7 @@ def solve(L, h, th, E, nu, rho_i, omega, modes=40, rho_w=1000.0, g=9.81):
                       + (-1j * kap) ** d * b * np.exp(-1j * kap * (x - L)))
         return 1j * terms.sum(axis=1) / omega / amplitude  # w = i phi_z / omega
 
-    return {"R": R[0], "T": T[0], "deflection": deflection, "EI": EI, "k_open": k[0].real,
-            "k_plate": kap[0].real, "complex_root": kap[1]}
+    return {"R": R[0], "T": T[0], "deflection": deflection, "EI": EI}
 
 
 def bending_envelope(case, modes=40, samples=801):

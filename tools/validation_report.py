@@ -418,8 +418,7 @@ def regular_row(name, d):
 def linear_theory_lines(cases_dir):
     """The table of linear hydroelastic theory (tools/hydroelastic_floe.py) for cases A and B as
     their case files give them, beside the experiment: where the floe's bending envelope peaks."""
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import hydroelastic_floe
+    import hydroelastic_floe  # beside this script, so on its sys.path
     import numpy as np
     lines = ["", "## Linear hydroelastic theory for the same floes (tools/hydroelastic_floe.py)", "",
              "A free thin elastic plate (plane strain, draft neglected) in the case's incident wave, with the "

@@ -117,8 +117,7 @@ PlateInWaves plate_in_waves(const FloatingBeam& b, double amplitude, double omeg
   k[0] = travelling_root([&](double q) { return q * std::tanh(q * h) - K; }, h);
   for (int n = 1; n <= modes; ++n) k[n] = I * evanescent(n, h, [&](double q) { return K / q; });
   const PlateDispersion disp{K, h, beta, c};
-  const double kp0 =
-      travelling_root([&](double q) { return q * std::tanh(q * h) * (beta * std::pow(q, 4) + c) - K; }, h);
+  const double kp0 = travelling_root([&](double q) { return disp.f(q).real(); }, h);
   const C kc = complex_root(disp, kp0);
   kap[0] = kp0;
   kap[1] = kc;
@@ -179,8 +178,8 @@ PlateInWaves plate_in_waves(const FloatingBeam& b, double amplitude, double omeg
     const double xs = L * s / samples;
     C w2 = 0.0;
     for (int m = 0; m < P; ++m) {
-      const C ik = I * kap[m];
-      w2 += wt[m] * (ik * ik * x[ia + m] * std::exp(ik * xs) + ik * ik * x[ib + m] * std::exp(-ik * (xs - L)));
+      const C ik = I * kap[m];  // (i kap)^2 = (-i kap)^2: both modes' curvature factor
+      w2 += wt[m] * ik * ik * (x[ia + m] * std::exp(ik * xs) + x[ib + m] * std::exp(-ik * (xs - L)));
     }
     const double stress = 6.0 * EI * std::abs(I * w2) * per_amplitude / (th * th);
     if (stress > out.surface_stress) out.surface_stress = stress, out.x_from_edge = xs;
