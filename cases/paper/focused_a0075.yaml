@@ -20,10 +20,12 @@ fluid:
   delta: 0.01               # delta-SPH coefficient, the paper's value (Section 3)
   alpha: 0.02               # chosen: Monaghan viscosity for water waves (paper silent)
   ice_interface:
-    alpha: 0.1              # chosen: the fluid-ice pairs' viscosity (Eq. 18b). Water stranded on the
-                            # floe (a few particles on a corner after an overwash) is a stiff, light
-                            # oscillator that the frozen force pumps at n = 12; 0.1 damps it, 0.02 and
-                            # 0.05 do not (docs/coupling.md, "Water stranded on the floe")
+    alpha: 0.2              # chosen: the fluid-ice pairs' viscosity (Eq. 18b). These waves wash over
+                            # the floe (freeboard 0.4 dx) and leave droplets of one or two particles
+                            # on its top; at the fluid's step such a droplet on the dummy wall is an
+                            # oscillator that grows at 0.1 and ends in a numerical failure (solitary
+                            # H = 0.3, t = 23); 0.2 holds it and moved the floe's loads by < 1%
+                            # (docs/coupling.md, "Water stranded on the floe"). Cases A-I keep 0.1.
   tank:
     length: 60 D            # 24 m (Section 5.1)
     height: 1.6 D

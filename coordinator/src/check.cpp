@@ -106,11 +106,13 @@ int check_case(const std::string& file, const std::vector<std::string>& override
       const double alpha =
           fluid_service::config_from_case(config::Section::parse_text(c.text, c.file)).interface_alpha();
       out << "  interface     Monaghan alpha " << alpha << " at the fluid-ice pairs (Eq. 18b)\n";
-      // docs/coupling.md, "Water stranded on the floe": n = 6 still grew, n = 4 and 0.1 did not.
+      // docs/coupling.md, "Water stranded on the floe": a 2 x 3 column grew at n = 6, not at n = 4
+      // (the shorter fluid step) nor with 0.1; a one- or two-particle droplet needs 0.2.
       if (alpha < 0.1 && choice.n > 4)
         out << "  warning       n > 4 with a fluid-ice alpha below 0.1: water stranded on the floe (an overwash on a\n"
-               "                corner) can be pumped by the frozen force until it yields the floe; set\n"
-               "                fluid.ice_interface.alpha: 0.1 (docs/coupling.md, \"Water stranded on the floe\")\n";
+               "                corner) oscillates and grows at this fluid step until it yields the floe; set\n"
+               "                fluid.ice_interface.alpha: 0.1, or 0.2 for waves that wash over the floe\n"
+               "                (docs/coupling.md, \"Water stranded on the floe\")\n";
     }
     if (ice && fluid) print_beam_estimate(c, out);
     out << "  t_end         " << c.run.t_end_s << " s";

@@ -158,6 +158,36 @@ TEST(StrandedWater, AColumnOnTheFloeCornerStaysCalmWithTheInterfaceViscosity) {
   fs::remove_all(pumped);
 }
 
+// Two fluid particles left on the floe's top (cases/validation/stranded_droplet.yaml), what an
+// overwash leaves: with the overwash cases' fluid-ice viscosity (0.2) the droplet stays near
+// hydrostatic and the floe elastic; with 0.1, which holds the 2 x 3 column above, its pressure
+// grows past 5 kPa within t = 1.3 sqrt(D/g) (it goes on to a numerical failure).
+TEST(StrandedWater, ADropletOnTheFloeStaysCalmWithTheOverwashCasesViscosity) {
+  auto largest = [](const fs::path& csv, const char* column) {
+    auto c = columns(csv);
+    double v = -1e300;
+    for (double x : c[column]) v = std::max(v, x);
+    return v;
+  };
+  const fs::path calm = fs::temp_directory_path() / ("floe_val_droplet_" + std::to_string(getpid()));
+  const fs::path pumped = calm.string() + "_alpha01";
+  for (const auto& [out, extra] : {std::pair{calm, std::string()},
+                                   std::pair{pumped, std::string(" --set fluid.ice_interface.alpha=0.1")}}) {
+    fs::remove_all(out);
+    ASSERT_EQ(run("run " + kCases + "stranded_droplet.yaml --in-process --no-progress --no-plots --out " + out.string() + extra,
+                  out.string() + ".log"),
+              0)
+        << slurp(out.string() + ".log");
+  }
+  const double calm_pressure = largest(calm / "timeseries.csv", "fluid_near_ice_fluid_pressure_max_Pa");
+  EXPECT_GT(calm_pressure, 100.0) << "no near-ice pressure column, or no water at the floe";
+  EXPECT_LT(calm_pressure, 1000.0);
+  EXPECT_EQ(largest(calm / "timeseries.csv", "max_plastic_strain"), 0.0);
+  EXPECT_GT(largest(pumped / "timeseries.csv", "fluid_near_ice_fluid_pressure_max_Pa"), 5000.0);
+  fs::remove_all(calm);
+  fs::remove_all(pumped);
+}
+
 // The README's first command runs cases/default.yaml: the wave must break the floe in bending
 // into two real pieces (no particle crushed off on its own), about 0.44 m from its up-wave edge.
 TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
