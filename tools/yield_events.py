@@ -17,7 +17,9 @@ yield, where it was (along the floe from its up-wave edge as it lay at t = 0) an
 Times in sqrt(D/g), lengths in D; D from the run's case.yaml. Needs the per-step columns
 fluid_ice_gap_min_over_dx, fluid_near_ice_fluid_pressure_max_Pa, fluid_dummy_pressure_max_Pa,
 ice_max_principal_stress_Pa and ice_max_principal_stress_x_m (runs from before they were added
-lack them).
+lack them). Where the run also wrote fluid_near_ice_fluid_pressure_max_x_m (session 14 on), the
+largest near-ice pressure is placed: x / D in the tank, of the ice particle whose support held it
+(a droplet on the floe's top shows as a spike at one end, docs/coupling.md).
 Run with Debian's /usr/bin/python3 (numpy, yaml).
 """
 import argparse
@@ -60,6 +62,12 @@ def high_pass(values, t, span):
     lo = np.searchsorted(t, t - 0.5 * span, side="left")
     hi = np.searchsorted(t, t + 0.5 * span, side="right")
     return values - (c[hi] - c[lo]) / (hi - lo)
+
+
+def pressure_place(s, k, depth):
+    """', x.xx D' (tank x of the largest near-ice pressure at row k) where the run wrote it."""
+    x = s.get("fluid_near_ice_fluid_pressure_max_x_m")
+    return "" if x is None or np.isnan(x[k]) else f", {x[k] / depth:.2f} D"
 
 
 def window_stats(s, mask):
@@ -128,7 +136,8 @@ def main():
     if base:
         print(f"baseline t = {t0:.2f} to {min(first_yield_t - a.window, t[-1]):.2f}: closest approach "
               f"{base['gap'][0]:.3f} dx at t = {t[base['gap'][1]]:.3f}; near-ice fluid pressure median "
-              f"{base['p_fluid_median']:.0f} Pa, largest {base['p_fluid'][0]:.0f} Pa at t = {t[base['p_fluid'][1]]:.3f}; "
+              f"{base['p_fluid_median']:.0f} Pa, largest {base['p_fluid'][0]:.0f} Pa at t = {t[base['p_fluid'][1]]:.3f}"
+              f"{pressure_place(s, base['p_fluid'][1], depth)}; "
               f"largest dummy pressure {base['p_dummy'][0]:.0f} Pa at t = {t[base['p_dummy'][1]]:.3f}; "
               f"fast force rms {base['fast']:.3g} N/m")
     sig = s["ice_max_principal_stress_Pa"]
@@ -143,7 +152,7 @@ def main():
     if not found:
         print("no plastic strain yet")
         return 0
-    print("event                      t      eps_p | window before it: closest dx (t)   p_fluid Pa (t)    "
+    print("event                      t      eps_p | window before it: closest dx (t)   p_fluid Pa (t, x)    "
           "p_dummy Pa (t)   fast force N/m | sigma_1 kPa at x/D")
     for name, k in found:
         w = window_stats(s, (t >= t[k] - a.window) & (t <= t[k]))
@@ -151,7 +160,8 @@ def main():
             print(f"{name:24s} {t[k]:8.3f} {s['max_plastic_strain'][k]:7.3g} | no fluid near the ice in the window")
             continue
         print(f"{name:24s} {t[k]:8.3f} {s['max_plastic_strain'][k]:7.3g} | {w['gap'][0]:6.3f} ({t[w['gap'][1]]:.3f})  "
-              f"{w['p_fluid'][0]:8.0f} ({t[w['p_fluid'][1]]:.3f})  {w['p_dummy'][0]:8.0f} ({t[w['p_dummy'][1]]:.3f})  "
+              f"{w['p_fluid'][0]:8.0f} ({t[w['p_fluid'][1]]:.3f}{pressure_place(s, w['p_fluid'][1], depth)})  "
+              f"{w['p_dummy'][0]:8.0f} ({t[w['p_dummy'][1]]:.3f})  "
               f"{w['fast']:9.3g} | "
               f"{sig[k] / 1e3:5.1f} at {along[k] / depth:.2f}")
     return 0

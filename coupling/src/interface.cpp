@@ -172,18 +172,23 @@ void Interface::prepare(const FluidView& fluid) {
 InterfaceStats Interface::stats() const {
   InterfaceStats s;
   double gap2 = INFINITY, p_max = -INFINITY, p_dum_max = -INFINITY, p_at = -INFINITY;
+  std::size_t at_p_max = 0;
   for (std::size_t i = 0; i < gap2_.size(); ++i) {
     if (gap2_[i] < gap2 || (gap2_[i] == gap2 && p_at_gap_[i] > p_at)) {
       gap2 = gap2_[i];
       p_at = p_at_gap_[i];
     }
-    p_max = std::max(p_max, p_max_[i]);
+    if (p_max_[i] > p_max) {  // first of equals: independent of the thread count
+      p_max = p_max_[i];
+      at_p_max = i;
+    }
     if (std::isfinite(gap2_[i])) p_dum_max = std::max(p_dum_max, p_dum_[i]);
   }
-  if (!std::isfinite(gap2)) return {NAN, NAN, NAN, NAN};  // no fluid near the ice: no gap to report
+  if (!std::isfinite(gap2)) return {NAN, NAN, NAN, NAN, NAN};  // no fluid near the ice: no gap to report
   s.fluid_pressure_at_min_gap = p_at;
   s.min_gap = std::sqrt(gap2);
   s.max_fluid_pressure = p_max;
+  s.max_fluid_pressure_x = ice_.x[at_p_max];
   s.max_dummy_pressure = p_dum_max;
   return s;
 }

@@ -91,6 +91,7 @@ class FluidAdapter final : public service_kit::SolverAdapter {
       add(*r, "ice_gap_min_over_dx", s.min_gap / solver_.config().dx);
       add(*r, "ice_gap_min_fluid_pressure_Pa", s.fluid_pressure_at_min_gap);
       add(*r, "near_ice_fluid_pressure_max_Pa", s.max_fluid_pressure);
+      add(*r, "near_ice_fluid_pressure_max_x_m", s.max_fluid_pressure_x);
       add(*r, "dummy_pressure_max_Pa", s.max_dummy_pressure);
     }
   }

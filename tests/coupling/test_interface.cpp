@@ -298,3 +298,29 @@ TEST(InterfaceStats, FindTheClosestApproachAndThePressureThere) {
   EXPECT_GT(s.max_dummy_pressure, 200.0);
 }
 }  // namespace
+
+namespace {
+// Where the largest near-ice pressure is: two ice particles 10 dx apart, each under its own fluid,
+// the spike over the second. stats() must place it at the second particle's x, so a run's time
+// series says which end of a floe a pressure spike is at (docs/coupling.md, the droplet).
+TEST(InterfaceStats, PlaceTheLargestNearIcePressureAtItsIceParticle) {
+  const double h = 0.013, dx = 0.01;
+  Fluid fl;
+  fl.add(0.0, dx, 300.0, 1000.0, 0.1);
+  fl.add(10 * dx, 0.8 * dx, 9000.0, 1012.0, 0.1);  // the spike, over the second particle
+  fl.grid = sph::CellGrid(2 * h);
+  fl.grid.build(fl.x, fl.y);
+  coupling::IceState ice;
+  ice.resize(2);
+  for (int i = 0; i < 2; ++i) {
+    ice.id[i] = i; ice.x[i] = 10 * i * dx; ice.y[i] = 0.0;
+    ice.rho[i] = 890.0; ice.mass[i] = 0.089; ice.volume[i] = 1e-4;
+  }
+  coupling::Interface itf(params(h, dx, DummyPressureModel::zhang_eq32));
+  itf.set_ice(ice);
+  itf.prepare(fl.view());
+  const auto s = itf.stats();
+  EXPECT_EQ(s.max_fluid_pressure, 9000.0);
+  EXPECT_EQ(s.max_fluid_pressure_x, 10 * dx);
+}
+}  // namespace

@@ -78,6 +78,23 @@ class YieldEvents(unittest.TestCase):
         peak = next(l for l in out.splitlines() if l.startswith("largest principal"))
         self.assertIn("20.0 kPa at 1.60 D from the edge, t = 4.000", peak)  # along the floe, not x
 
+    def test_the_pressure_peak_is_placed_where_the_run_wrote_its_x(self):
+        # Runs from session 14 on also write the x of the largest near-ice pressure.
+        path = os.path.join(self.run_dir, "timeseries.csv")
+        with open(path) as f:
+            lines = f.read().splitlines()
+        out = [lines[0] + ",fluid_near_ice_fluid_pressure_max_x_m"]
+        for k, line in enumerate(lines[1:]):
+            out.append(line + "," + repr((2.5 if k == 590 else 3.0) * 9.81))
+        with open(path, "w") as f:
+            f.write("\n".join(out) + "\n")
+        r = run_tool(self.run_dir, "--window", "0.2", "--jump", "0.1")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        first = next(l for l in r.stdout.splitlines() if l.startswith("first plastic"))
+        self.assertIn("8000 (5.900, 2.50 D)", first)
+        base = next(l for l in r.stdout.splitlines() if l.startswith("baseline"))
+        self.assertIn("largest 306 Pa at t = 5.790, 3.00 D", base)
+
     def test_a_slow_creep_is_no_jump(self):
         # After the first yield the strain creeps by 0.006 per 0.2 sqrt(D/g): never 0.05 in a window.
         path = os.path.join(self.run_dir, "timeseries.csv")

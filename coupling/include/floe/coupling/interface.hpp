@@ -58,6 +58,7 @@ struct InterfaceStats {
   double min_gap = 0.0;                 // smallest fluid-ice particle distance [m]
   double fluid_pressure_at_min_gap = 0.0;  // pressure of that fluid particle [Pa]
   double max_fluid_pressure = 0.0;      // largest pressure of a fluid particle in an ice support
+  double max_fluid_pressure_x = 0.0;    // x of the ice particle whose support holds it [m]
   double max_dummy_pressure = 0.0;      // largest dummy pressure (Eq. 32 or 37)
 };
 
