@@ -126,36 +126,58 @@ TEST(LightFloe, AdamiEq37ThrowsTheFloeOut) {
   fs::remove_all(fs::temp_directory_path() / ("floe_val_light_eq37_" + std::to_string(getpid())));
 }
 
-// A 2 x 3 particle column of water left on the floe's corner (cases/validation/stranded_water.yaml):
-// with the case's fluid-ice viscosity (0.1) the water there stays near hydrostatic and the floe
-// elastic; with the fluid's own 0.02 the frozen force pumps the column's pressure past 10 kPa and
-// the floe yields, the event that broke the reduced case A floe away from its bending peak.
-TEST(StrandedWater, AColumnOnTheFloeCornerStaysCalmWithTheInterfaceViscosity) {
-  auto largest = [](const fs::path& csv, const char* column) {
-    auto c = columns(csv);
-    double v = -1e300;
-    for (double x : c[column]) v = std::max(v, x);
-    return v;
-  };
-  const fs::path calm = fs::temp_directory_path() / ("floe_val_stranded_" + std::to_string(getpid()));
-  const fs::path pumped = calm.string() + "_alpha002";
+namespace {
+// Largest value of each column of a time series.
+double largest(const fs::path& csv, const char* column) {
+  auto c = columns(csv);
+  double v = -1e300;
+  for (double x : c[column]) v = std::max(v, x);
+  return v;
+}
+
+// Water left on a floe, run at its case's fluid-ice viscosity and at a lower one: the largest
+// near-ice pressure and plastic strain of each ({calm, pumped}).
+struct StrandedRuns {
+  double calm_pressure, calm_strain, pumped_pressure, pumped_strain;
+};
+StrandedRuns run_stranded(const std::string& case_file, const std::string& lower_alpha) {
+  const fs::path calm = fs::temp_directory_path() / ("floe_val_" + case_file + "_" + std::to_string(getpid()));
+  const fs::path pumped = calm.string() + "_lower_alpha";
   for (const auto& [out, extra] : {std::pair{calm, std::string()},
-                                   std::pair{pumped, std::string(" --set fluid.ice_interface.alpha=0.02")}}) {
+                                   std::pair{pumped, " --set fluid.ice_interface.alpha=" + lower_alpha}}) {
     fs::remove_all(out);
-    ASSERT_EQ(run("run " + kCases + "stranded_water.yaml --in-process --no-progress --no-plots --out " + out.string() + extra,
-                  out.string() + ".log"),
-              0)
-        << slurp(out.string() + ".log");
+    const int rc = run("run " + kCases + case_file + ".yaml --in-process --no-progress --no-plots --out " + out.string() + extra,
+                       out.string() + ".log");
+    EXPECT_EQ(rc, 0) << slurp(out.string() + ".log");
   }
-  // Hydrostatic at the floe's bottom is rho g 0.0445 D = 175 Pa; the start adds a transient.
-  const double calm_pressure = largest(calm / "timeseries.csv", "fluid_near_ice_fluid_pressure_max_Pa");
-  EXPECT_GT(calm_pressure, 100.0) << "no near-ice pressure column, or no water at the floe";
-  EXPECT_LT(calm_pressure, 1000.0);
-  EXPECT_EQ(largest(calm / "timeseries.csv", "max_plastic_strain"), 0.0);
-  EXPECT_GT(largest(pumped / "timeseries.csv", "fluid_near_ice_fluid_pressure_max_Pa"), 10000.0);
-  EXPECT_GT(largest(pumped / "timeseries.csv", "max_plastic_strain"), 0.1);
+  const char* p = "fluid_near_ice_fluid_pressure_max_Pa";
+  StrandedRuns r{largest(calm / "timeseries.csv", p), largest(calm / "timeseries.csv", "max_plastic_strain"),
+                 largest(pumped / "timeseries.csv", p), largest(pumped / "timeseries.csv", "max_plastic_strain")};
   fs::remove_all(calm);
   fs::remove_all(pumped);
+  return r;
+}
+
+
+// The calm run: water at the floe (a near-ice pressure at all), near hydrostatic, an elastic floe.
+void expect_calm(const StrandedRuns& r) {
+  EXPECT_GT(r.calm_pressure, 100.0) << "no near-ice pressure column, or no water at the floe";
+  EXPECT_LT(r.calm_pressure, 1000.0);
+  EXPECT_EQ(r.calm_strain, 0.0);
+}
+
+}  // namespace
+
+// A 2 x 3 particle column of water left on the floe's corner (cases/validation/stranded_water.yaml):
+// with the case's fluid-ice viscosity (0.1) the water there stays near hydrostatic and the floe
+// elastic; with the fluid's own 0.02 the column's pressure is pumped past 10 kPa and the floe
+// yields, the event that broke the reduced case A floe away from its bending peak.
+TEST(StrandedWater, AColumnOnTheFloeCornerStaysCalmWithTheInterfaceViscosity) {
+  const auto r = run_stranded("stranded_water", "0.02");
+  // Hydrostatic at the floe's bottom is rho g 0.0445 D = 175 Pa; the start adds a transient.
+  expect_calm(r);
+  EXPECT_GT(r.pumped_pressure, 10000.0);
+  EXPECT_GT(r.pumped_strain, 0.1);
 }
 
 // Two fluid particles left on the floe's top (cases/validation/stranded_droplet.yaml), what an
@@ -163,29 +185,9 @@ TEST(StrandedWater, AColumnOnTheFloeCornerStaysCalmWithTheInterfaceViscosity) {
 // hydrostatic and the floe elastic; with 0.1, which holds the 2 x 3 column above, its pressure
 // grows past 5 kPa within t = 1.3 sqrt(D/g) (it goes on to a numerical failure).
 TEST(StrandedWater, ADropletOnTheFloeStaysCalmWithTheOverwashCasesViscosity) {
-  auto largest = [](const fs::path& csv, const char* column) {
-    auto c = columns(csv);
-    double v = -1e300;
-    for (double x : c[column]) v = std::max(v, x);
-    return v;
-  };
-  const fs::path calm = fs::temp_directory_path() / ("floe_val_droplet_" + std::to_string(getpid()));
-  const fs::path pumped = calm.string() + "_alpha01";
-  for (const auto& [out, extra] : {std::pair{calm, std::string()},
-                                   std::pair{pumped, std::string(" --set fluid.ice_interface.alpha=0.1")}}) {
-    fs::remove_all(out);
-    ASSERT_EQ(run("run " + kCases + "stranded_droplet.yaml --in-process --no-progress --no-plots --out " + out.string() + extra,
-                  out.string() + ".log"),
-              0)
-        << slurp(out.string() + ".log");
-  }
-  const double calm_pressure = largest(calm / "timeseries.csv", "fluid_near_ice_fluid_pressure_max_Pa");
-  EXPECT_GT(calm_pressure, 100.0) << "no near-ice pressure column, or no water at the floe";
-  EXPECT_LT(calm_pressure, 1000.0);
-  EXPECT_EQ(largest(calm / "timeseries.csv", "max_plastic_strain"), 0.0);
-  EXPECT_GT(largest(pumped / "timeseries.csv", "fluid_near_ice_fluid_pressure_max_Pa"), 5000.0);
-  fs::remove_all(calm);
-  fs::remove_all(pumped);
+  const auto r = run_stranded("stranded_droplet", "0.1");
+  expect_calm(r);
+  EXPECT_GT(r.pumped_pressure, 5000.0);
 }
 
 // The README's first command runs cases/default.yaml: the wave must break the floe in bending
