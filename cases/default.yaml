@@ -17,9 +17,10 @@ fluid:
   delta: 0.1                # delta-SPH (Eq. 9)
   alpha: 0.02               # artificial viscosity (Eq. 10)
   ice_interface:
-    alpha: 0.1              # the fluid-ice pairs' viscosity, as in the paper cases: with 0.02 the water
-                            # the wave leaves on the floe's corner is pumped by the frozen force and
-                            # crushes single particles off it (docs/coupling.md)
+    alpha: 0.2              # the fluid-ice pairs' viscosity, as in the paper's solitary cases: with
+                            # 0.02 the water the wave leaves on the floe's corner oscillates, grows and
+                            # crushes single particles off it; droplets need 0.2 (docs/coupling.md).
+                            # The demo breaks the same at 0.1 and 0.2 (2 pieces, 0.44 m).
   tank:
     length: 3.0             # m
     height: 0.5

@@ -22,8 +22,9 @@ fluid:
   ice_interface:
     alpha: 0.1              # chosen: the fluid-ice pairs' viscosity (Eq. 18b). Water stranded on the
                             # floe (a few particles on a corner after an overwash) is a stiff, light
-                            # oscillator that the frozen force pumps at n = 12; 0.1 damps it, 0.02 and
-                            # 0.05 do not (docs/coupling.md, "Water stranded on the floe")
+                            # oscillator that grows at n = 12; 0.1 damps a 2 x 3 column, 0.02 and 0.05
+                            # do not; droplets of one or two particles need 0.2, the overwash cases' value
+                            # (docs/coupling.md, "Water stranded on the floe")
   tank:
     length: 60 D            # 24 m (Section 5.1)
     height: 1.6 D

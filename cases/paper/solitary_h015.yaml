@@ -21,10 +21,11 @@ fluid:
   alpha: 0.02               # chosen: Monaghan viscosity for water waves (paper silent)
   ice_interface:
     alpha: 0.2              # chosen: the fluid-ice pairs' viscosity (Eq. 18b). These waves wash over
-                            # the floe (freeboard 0.4 dx) and leave droplets of one or two particles
+                            # the floe (freeboard 0.44 dx) and leave droplets of one or two particles
                             # on its top; at the fluid's step such a droplet on the dummy wall is an
                             # oscillator that grows at 0.1 and ends in a numerical failure (solitary
-                            # H = 0.3, t = 23); 0.2 holds it and moved the floe's loads by < 1%
+                            # H = 0.3, t = 23); 0.2 holds it, and there the floe's mean vertical force
+                            # moved by 0.13%, the horizontal by 0.5 N/m of 2.7-17 N/m
                             # (docs/coupling.md, "Water stranded on the floe"). Cases A-I keep 0.1.
   tank:
     length: 60 D            # 24 m (Section 5.1)

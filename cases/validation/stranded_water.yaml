@@ -18,7 +18,7 @@ fluid:
   delta: 0.01
   alpha: 0.02
   ice_interface:
-    alpha: 0.1              # as the paper cases; the test also runs 0.02
+    alpha: 0.1              # as cases A-I; the test also runs 0.02
   tank:
     length: 3 D
     height: 1.6 D

@@ -103,16 +103,21 @@ int check_case(const std::string& file, const std::vector<std::string>& override
     out << "  n             " << choice.n << (ice && fluid ? " ice sub-steps per fluid step" : "") << "\n";
     out << "  dt_f          " << choice.dt_fluid << " s\n";
     if (ice && fluid) {
-      const double alpha =
-          fluid_service::config_from_case(config::Section::parse_text(c.text, c.file)).interface_alpha();
+      const auto fc = fluid_service::config_from_case(config::Section::parse_text(c.text, c.file));
+      const double alpha = fc.interface_alpha();
       out << "  interface     Monaghan alpha " << alpha << " at the fluid-ice pairs (Eq. 18b)\n";
       // docs/coupling.md, "Water stranded on the floe": a 2 x 3 column grew at n = 6, not at n = 4
-      // (the shorter fluid step) nor with 0.1; a one- or two-particle droplet needs 0.2.
+      // nor with 0.1; a droplet of one or two particles, what an overwash leaves, needs 0.2.
+      const bool overwash = fc.wavemaker.type == fluid::WavemakerType::solitary ||
+                            fc.wavemaker.type == fluid::WavemakerType::focused;
       if (alpha < 0.1 && choice.n > 4)
         out << "  warning       n > 4 with a fluid-ice alpha below 0.1: water stranded on the floe (an overwash on a\n"
-               "                corner) oscillates and grows at this fluid step until it yields the floe; set\n"
-               "                fluid.ice_interface.alpha: 0.1, or 0.2 for waves that wash over the floe\n"
-               "                (docs/coupling.md, \"Water stranded on the floe\")\n";
+               "                corner) oscillates and grows until it yields the floe; set\n"
+               "                fluid.ice_interface.alpha: 0.1 (docs/coupling.md, \"Water stranded on the floe\")\n";
+      else if (alpha < 0.2 && overwash)
+        out << "  warning       a solitary or focused wave with a fluid-ice alpha below 0.2: the droplets it leaves on\n"
+               "                the floe's top grow at the fluid's step until the run fails; set\n"
+               "                fluid.ice_interface.alpha: 0.2 (docs/coupling.md, \"A droplet on the floe needs 0.2\")\n";
     }
     if (ice && fluid) print_beam_estimate(c, out);
     out << "  t_end         " << c.run.t_end_s << " s";

@@ -139,6 +139,7 @@ double largest(const fs::path& csv, const char* column) {
 // near-ice pressure and plastic strain of each ({calm, pumped}).
 struct StrandedRuns {
   double calm_pressure, calm_strain, pumped_pressure, pumped_strain;
+  double pumped_pressure_x;  // m: where the pumped run's largest near-ice pressure was
 };
 StrandedRuns run_stranded(const std::string& case_file, const std::string& lower_alpha) {
   const fs::path calm = fs::temp_directory_path() / ("floe_val_" + case_file + "_" + std::to_string(getpid()));
@@ -152,7 +153,12 @@ StrandedRuns run_stranded(const std::string& case_file, const std::string& lower
   }
   const char* p = "fluid_near_ice_fluid_pressure_max_Pa";
   StrandedRuns r{largest(calm / "timeseries.csv", p), largest(calm / "timeseries.csv", "max_plastic_strain"),
-                 largest(pumped / "timeseries.csv", p), largest(pumped / "timeseries.csv", "max_plastic_strain")};
+                 largest(pumped / "timeseries.csv", p), largest(pumped / "timeseries.csv", "max_plastic_strain"), NAN};
+  auto c = columns(pumped / "timeseries.csv");
+  const auto& pressure = c[p];
+  const auto& x = c["fluid_near_ice_fluid_pressure_max_x_m"];
+  if (!pressure.empty() && x.size() == pressure.size())
+    r.pumped_pressure_x = x[std::max_element(pressure.begin(), pressure.end()) - pressure.begin()];
   fs::remove_all(calm);
   fs::remove_all(pumped);
   return r;
@@ -188,6 +194,9 @@ TEST(StrandedWater, ADropletOnTheFloeStaysCalmWithTheOverwashCasesViscosity) {
   const auto r = run_stranded("stranded_droplet", "0.1");
   expect_calm(r);
   EXPECT_GT(r.pumped_pressure, 5000.0);
+  // The pumped pressure is the droplet's (x = 1.3-1.325 D), not the water under the floe's ends.
+  const double D = 0.4;
+  EXPECT_NEAR(r.pumped_pressure_x, 1.3125 * D, 0.05 * D);
 }
 
 // The README's first command runs cases/default.yaml: the wave must break the floe in bending
@@ -287,5 +296,13 @@ TEST(StrandedWater, CheckWarnsBelowTheInterfaceViscosityThatHoldsIt) {
   out = slurp(log);
   EXPECT_NE(out.find("warning       n > 4 with a fluid-ice alpha below 0.1"), std::string::npos) << out;
   EXPECT_NE(out.find("fluid.ice_interface.alpha: 0.1"), std::string::npos) << out;
+  // A wave that washes over the floe leaves droplets: 0.2 (docs/coupling.md).
+  const std::string solitary = std::string(FLOE_SOURCE_DIR) + "/cases/paper/solitary_h030.yaml";
+  ASSERT_EQ(run("check " + solitary, log), 0) << slurp(log);
+  EXPECT_EQ(slurp(log).find("warning"), std::string::npos) << slurp(log);
+  ASSERT_EQ(run("check " + solitary + " --set fluid.ice_interface.alpha=0.1", log), 0) << slurp(log);
+  out = slurp(log);
+  EXPECT_NE(out.find("warning       a solitary or focused wave with a fluid-ice alpha below 0.2"), std::string::npos) << out;
+  EXPECT_NE(out.find("fluid.ice_interface.alpha: 0.2"), std::string::npos) << out;
   fs::remove(log);
 }

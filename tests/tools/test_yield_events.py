@@ -85,7 +85,8 @@ class YieldEvents(unittest.TestCase):
             lines = f.read().splitlines()
         out = [lines[0] + ",fluid_near_ice_fluid_pressure_max_x_m"]
         for k, line in enumerate(lines[1:]):
-            out.append(line + "," + repr((2.5 if k == 590 else 3.0) * 9.81))
+            # NaN where no fluid was near the ice: the baseline's peak row then has no place.
+            out.append(line + "," + repr(float("nan") if k == 579 else (2.5 if k == 590 else 3.0) * 9.81))
         with open(path, "w") as f:
             f.write("\n".join(out) + "\n")
         r = run_tool(self.run_dir, "--window", "0.2", "--jump", "0.1")
@@ -93,7 +94,7 @@ class YieldEvents(unittest.TestCase):
         first = next(l for l in r.stdout.splitlines() if l.startswith("first plastic"))
         self.assertIn("8000 (5.900, 2.50 D)", first)
         base = next(l for l in r.stdout.splitlines() if l.startswith("baseline"))
-        self.assertIn("largest 306 Pa at t = 5.790, 3.00 D", base)
+        self.assertIn("largest 306 Pa at t = 5.790; largest dummy", base)
 
     def test_a_slow_creep_is_no_jump(self):
         # After the first yield the strain creeps by 0.006 per 0.2 sqrt(D/g): never 0.05 in a window.
