@@ -127,11 +127,10 @@ TEST(LightFloe, AdamiEq37ThrowsTheFloeOut) {
 }
 
 namespace {
-// Largest value of each column of a time series.
-double largest(const fs::path& csv, const char* column) {
-  auto c = columns(csv);
+// Largest value of a time-series column.
+double largest(const std::vector<double>& column) {
   double v = -1e300;
-  for (double x : c[column]) v = std::max(v, x);
+  for (double x : column) v = std::max(v, x);
   return v;
 }
 
@@ -152,18 +151,17 @@ StrandedRuns run_stranded(const std::string& case_file, const std::string& lower
     EXPECT_EQ(rc, 0) << slurp(out.string() + ".log");
   }
   const char* p = "fluid_near_ice_fluid_pressure_max_Pa";
-  StrandedRuns r{largest(calm / "timeseries.csv", p), largest(calm / "timeseries.csv", "max_plastic_strain"),
-                 largest(pumped / "timeseries.csv", p), largest(pumped / "timeseries.csv", "max_plastic_strain"), NAN};
-  auto c = columns(pumped / "timeseries.csv");
-  const auto& pressure = c[p];
-  const auto& x = c["fluid_near_ice_fluid_pressure_max_x_m"];
+  auto c = columns(calm / "timeseries.csv");
+  auto q = columns(pumped / "timeseries.csv");
+  StrandedRuns r{largest(c[p]), largest(c["max_plastic_strain"]), largest(q[p]), largest(q["max_plastic_strain"]), NAN};
+  const auto& pressure = q[p];
+  const auto& x = q["fluid_near_ice_fluid_pressure_max_x_m"];
   if (!pressure.empty() && x.size() == pressure.size())
     r.pumped_pressure_x = x[std::max_element(pressure.begin(), pressure.end()) - pressure.begin()];
   fs::remove_all(calm);
   fs::remove_all(pumped);
   return r;
 }
-
 
 // The calm run: water at the floe (a near-ice pressure at all), near hydrostatic, an elastic floe.
 void expect_calm(const StrandedRuns& r) {
