@@ -17,6 +17,32 @@ option(FLOE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # Floating-point results must not depend on how the compiler contracts a*b+c:
 # the multi-process and in-process runs of one case give the same bits.
 add_compile_options(-ffp-contract=off)
+
+# The x86-64 level the programs are built for. v3 (AVX2) runs the fluid's pair loops 4 pairs
+# per instruction instead of 2 (about 1.2x per step on 2 threads, docs/fluid-model.md); the
+# loops give the same bits at either level (test fluid.same_bits_at_x86_levels), so a run's
+# results do not depend on this choice, only its speed. auto: v3 where the build machine can
+# run it, else v2.
+set(FLOE_X86_LEVEL "auto" CACHE STRING "x86-64 level for -march: auto, v2, v3 or none")
+set_property(CACHE FLOE_X86_LEVEL PROPERTY STRINGS auto v2 v3 none)
+include(CheckCXXSourceRuns)
+check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }"
+                      FLOE_HOST_HAS_X86_64_V3)
+if(FLOE_X86_LEVEL STREQUAL "auto")
+  if(FLOE_HOST_HAS_X86_64_V3)
+    set(floe_level v3)
+  else()
+    set(floe_level v2)
+  endif()
+elseif(FLOE_X86_LEVEL MATCHES "^(v2|v3|none)$")
+  set(floe_level ${FLOE_X86_LEVEL})
+else()
+  message(FATAL_ERROR "FLOE_X86_LEVEL is '${FLOE_X86_LEVEL}': expected auto, v2, v3 or none")
+endif()
+if(NOT floe_level STREQUAL "none")
+  add_compile_options(-march=x86-64-${floe_level})
+endif()
+message(STATUS "floecoupler: built for x86-64 level ${floe_level} (FLOE_X86_LEVEL=${FLOE_X86_LEVEL})")
 set(FLOE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-unused-parameter)
 if(FLOE_WERROR)
   list(APPEND FLOE_WARNINGS -Werror)

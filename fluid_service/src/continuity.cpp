@@ -29,8 +29,8 @@ void FluidSolver::compute_continuity(double dt) {
   const double* wvy = wp_.vy.data();
   // Fluid neighbours first, then the wall dummies (NeighbourLists): two loops without a
   // branch per pair, summed into one accumulator in the same order as one loop.
-  using simd::v2d, simd::bcast, simd::load2;
-  // Two pairs per SSE2 operation, summed in list order: the same bits as one pair at a time.
+  using simd::vd, simd::bcast, simd::gather;
+  // simd::lanes pairs per operation, summed in list order: the same bits as one pair at a time.
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t* row = nbr_.row(i);
@@ -38,21 +38,19 @@ void FluidSolver::compute_continuity(double dt) {
     const std::uint32_t c = nbr_.count[i];
     const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ri = rho[i];
     const double gix = grx[i], giy = gry[i];
-    const v2d bxi = bcast(xi), byi = bcast(yi), bvxi = bcast(vxi), bvyi = bcast(vyi);
-    const v2d bri = bcast(ri), bgix = bcast(gix), bgiy = bcast(giy), bdh = bcast(dh_c0);
+    const vd bxi = bcast(xi), byi = bcast(yi), bvxi = bcast(vxi), bvyi = bcast(vyi);
+    const vd bri = bcast(ri), bgix = bcast(gix), bgiy = bcast(giy), bdh = bcast(dh_c0);
     double drho = 0.0;
     std::uint32_t k = 0;
-    for (; k + 1 < cf; k += 2) {
-      const std::uint32_t j0 = row[k], j1 = row[k + 1];
-      const v2d dx = bxi - load2(x, j0, j1), dy = byi - load2(y, j0, j1);
-      const v2d r2 = dx * dx + dy * dy;
-      const v2d f = simd::gradient_factor(kernel_, simd::sqrt(r2));
-      const v2d t = continuity_pair(load2(vol, j0, j1), bri, load2(rho, j0, j1),
-                                    bvxi - load2(vx, j0, j1), bvyi - load2(vy, j0, j1), dx, dy,
-                                    r2, bgix, bgiy, load2(grx, j0, j1), load2(gry, j0, j1), bdh,
-                                    f * dx, f * dy);
-      drho += t[0];
-      drho += t[1];
+    for (; k + simd::lanes <= cf; k += simd::lanes) {
+      const std::uint32_t* jj = row + k;
+      const vd dx = bxi - gather(x, jj), dy = byi - gather(y, jj);
+      const vd r2 = dx * dx + dy * dy;
+      const vd f = simd::gradient_factor(kernel_, simd::sqrt(r2));
+      const vd t = continuity_pair(gather(vol, jj), bri, gather(rho, jj), bvxi - gather(vx, jj),
+                                   bvyi - gather(vy, jj), dx, dy, r2, bgix, bgiy,
+                                   gather(grx, jj), gather(gry, jj), bdh, f * dx, f * dy);
+      for (int l = 0; l < simd::lanes; ++l) drho += t[l];
     }
     for (; k < cf; ++k) {
       const std::uint32_t j = row[k];

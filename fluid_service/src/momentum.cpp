@@ -32,7 +32,7 @@ void FluidSolver::compute_momentum(double dt) {
   if (iface) view = fluid_view();
 
   const double* vol = vol_.data();  // m_j / rho_j^{n+1}
-  using simd::v2d, simd::bcast, simd::load2;
+  using simd::vd, simd::bcast, simd::gather;
   const double* wx = wp_.x.data();
   const double* wy = wp_.y.data();
   const double* wrho = wp_.rho.data();
@@ -48,32 +48,30 @@ void FluidSolver::compute_momentum(double dt) {
     const std::uint32_t c = nbr_.count[i];
     const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ri = rho[i], pi = p[i];
     double ax = 0.0, ay = 0.0, sx = 0.0, sy = 0.0;
-    const v2d bxi = bcast(xi), byi = bcast(yi), bvxi = bcast(vxi), bvyi = bcast(vyi);
-    const v2d bri = bcast(ri), bpi = bcast(pi);
+    const vd bxi = bcast(xi), byi = bcast(yi), bvxi = bcast(vxi), bvyi = bcast(vyi);
+    const vd bri = bcast(ri), bpi = bcast(pi);
     std::uint32_t k = 0;
-    // Two pairs per SSE2 operation, summed in list order: the same bits as one at a time.
-    for (; k + 1 < cf; k += 2) {
-      const std::uint32_t j0 = row[k], j1 = row[k + 1];
-      const v2d dx = bxi - load2(x, j0, j1), dy = byi - load2(y, j0, j1);
-      const v2d r2 = dx * dx + dy * dy;
-      v2d w, f;
+    // simd::lanes pairs per operation, summed in list order: the same bits as one at a time.
+    for (; k + simd::lanes <= cf; k += simd::lanes) {
+      const std::uint32_t* jj = row + k;
+      const vd dx = bxi - gather(x, jj), dy = byi - gather(y, jj);
+      const vd r2 = dx * dx + dy * dy;
+      vd w, f;
       simd::value_and_gradient_factor(kernel_, simd::sqrt(r2), w, f);
-      const v2d rj = load2(rho, j0, j1);
-      const v2d vijx = bvxi - load2(vx, j0, j1), vijy = bvyi - load2(vy, j0, j1);
-      const v2d s = momentum_pair(bpi, load2(p, j0, j1), bri, rj, vijx * dx + vijy * dy, r2, h,
-                                  alpha_c, h2_001);
-      const v2d ms = load2(m, j0, j1) * s * f;
-      const v2d tax = ms * dx, tay = ms * dy;
-      const v2d xw = xsph_pair(load2(vol, j0, j1), w);
-      const v2d tsx = xw * vijx, tsy = xw * vijy;
-      ax -= tax[0];
-      ay -= tay[0];
-      sx -= tsx[0];
-      sy -= tsy[0];
-      ax -= tax[1];
-      ay -= tay[1];
-      sx -= tsx[1];
-      sy -= tsy[1];
+      const vd rj = gather(rho, jj);
+      const vd vijx = bvxi - gather(vx, jj), vijy = bvyi - gather(vy, jj);
+      const vd s = momentum_pair(bpi, gather(p, jj), bri, rj, vijx * dx + vijy * dy, r2, h,
+                                 alpha_c, h2_001);
+      const vd ms = gather(m, jj) * s * f;
+      const vd tax = ms * dx, tay = ms * dy;
+      const vd xw = xsph_pair(gather(vol, jj), w);
+      const vd tsx = xw * vijx, tsy = xw * vijy;
+      for (int l = 0; l < simd::lanes; ++l) {
+        ax -= tax[l];
+        ay -= tay[l];
+        sx -= tsx[l];
+        sy -= tsy[l];
+      }
     }
     for (; k < cf; ++k) {
       const std::uint32_t j = row[k];

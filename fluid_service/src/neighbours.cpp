@@ -6,10 +6,9 @@
 // a branch (each candidate is written to the row, the row length advances only for a hit), and
 // the gradient is summed in a second loop over the hits, in the same order as before, so the
 // results are bit-identical to a callback per candidate.
-#include <emmintrin.h>
-
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <string>
 
@@ -38,7 +37,7 @@ void FluidSolver::reorder() {
 
 namespace {
 // Appends the points of slots [b, e) within r2max of (px, py) to row[c...] (point index plus
-// offset); returns the new count. Two candidates per SSE2 comparison, and no branch per
+// offset); returns the new count. simd::lanes candidates per comparison, and no branch per
 // candidate: each one is written, the count advances only for a hit. A range that could
 // overflow the row goes the clamped way (writes past cap - 1 land on the last slot; the
 // caller reports the overflow).
@@ -46,20 +45,23 @@ inline std::uint32_t filter_range(const std::uint32_t* pt, const double* xs, con
                                   std::uint32_t b, std::uint32_t e, double px, double py,
                                   double r2max, std::uint32_t offset, std::uint32_t* row,
                                   std::uint32_t c, std::uint32_t cap) {
+  using simd::vd, simd::bcast;
+  constexpr int L = simd::lanes;
   if (c + (e - b) <= cap) {
-    const __m128d bpx = _mm_set1_pd(px), bpy = _mm_set1_pd(py), br2 = _mm_set1_pd(r2max);
+    const vd bpx = bcast(px), bpy = bcast(py), br2 = bcast(r2max);
     std::uint32_t k = b;
-    for (; k + 1 < e; k += 2) {
-      const __m128d dx = _mm_sub_pd(bpx, _mm_loadu_pd(xs + k));
-      const __m128d dy = _mm_sub_pd(bpy, _mm_loadu_pd(ys + k));
-      const __m128d r2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
-      const int hit = _mm_movemask_pd(_mm_cmplt_pd(r2, br2));
-      row[c] = pt[k] + offset;
-      c += static_cast<std::uint32_t>(hit & 1);
-      row[c] = pt[k + 1] + offset;
-      c += static_cast<std::uint32_t>(hit >> 1);
+    for (; k + L <= e; k += L) {
+      vd cx, cy;
+      std::memcpy(&cx, xs + k, sizeof cx);
+      std::memcpy(&cy, ys + k, sizeof cy);
+      const vd dx = bpx - cx, dy = bpy - cy;
+      const auto hit = dx * dx + dy * dy < br2;  // lanes: -1 for a hit, 0 otherwise
+      for (int l = 0; l < L; ++l) {
+        row[c] = pt[k + l] + offset;
+        c -= static_cast<std::uint32_t>(hit[l]);
+      }
     }
-    if (k < e) {
+    for (; k < e; ++k) {
       const double dx = px - xs[k], dy = py - ys[k];
       row[c] = pt[k] + offset;
       c += static_cast<std::uint32_t>(dx * dx + dy * dy < r2max);
@@ -123,7 +125,7 @@ void FluidSolver::compute_neighbours() {
   const std::uint32_t* pts = fluid_grid_.slot_points();
   long overflow = -1;
   std::uint64_t pairs = 0;
-  using simd::v2d, simd::bcast, simd::load2;
+  using simd::vd, simd::bcast, simd::gather;
 #pragma omp parallel
   {
 #pragma omp for schedule(static)
@@ -140,17 +142,17 @@ void FluidSolver::compute_neighbours() {
       const std::uint32_t kf = std::min(cf, cap);
       DensityGradient grad;
       std::uint32_t k = 0;
-      // Two pairs per SSE2 operation, accumulated in list order (DensityGradient::add).
-      for (; k + 1 < kf; k += 2) {
-        const std::uint32_t j0 = row[k], j1 = row[k + 1];
-        const v2d dx = bcast(px) - load2(x, j0, j1), dy = bcast(py) - load2(y, j0, j1);
-        const v2d f = simd::gradient_factor(kernel_, simd::sqrt(dx * dx + dy * dy));
-        const v2d vl = load2(vol, j0, j1);
-        const v2d s = -f * vl;
-        const v2d txx = s * dx * dx, txy = s * dx * dy, tyy = s * dy * dy;
-        const v2d d = (load2(rho, j0, j1) - bcast(ri)) * vl * f;
-        const v2d tgx = d * dx, tgy = d * dy;
-        for (int l = 0; l < 2; ++l) {
+      // simd::lanes pairs per operation, accumulated in list order (DensityGradient::add).
+      for (; k + simd::lanes <= kf; k += simd::lanes) {
+        const std::uint32_t* jj = row + k;
+        const vd dx = bcast(px) - gather(x, jj), dy = bcast(py) - gather(y, jj);
+        const vd f = simd::gradient_factor(kernel_, simd::sqrt(dx * dx + dy * dy));
+        const vd vl = gather(vol, jj);
+        const vd s = -f * vl;
+        const vd txx = s * dx * dx, txy = s * dx * dy, tyy = s * dy * dy;
+        const vd d = (gather(rho, jj) - bcast(ri)) * vl * f;
+        const vd tgx = d * dx, tgy = d * dy;
+        for (int l = 0; l < simd::lanes; ++l) {
           grad.mxx += txx[l];
           grad.mxy += txy[l];
           grad.myy += tyy[l];

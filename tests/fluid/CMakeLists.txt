@@ -24,3 +24,28 @@ add_test(NAME fluid_long.DamBreakStrict
          COMMAND fluid_validation_tests --gtest_filter=FluidValidation.DamBreakStrict)
 set_tests_properties(fluid_long.DamBreakStrict PROPERTIES LABELS long TIMEOUT 7200
                      ENVIRONMENT FLOE_FLUID_FINE=1)
+
+# The pair loops run 2 or 4 pairs per instruction by the x86-64 level (simd.hpp) and must give
+# the same bits either way. Each digest program compiles the solver's sources itself at its
+# level; the v3 one runs only where the machine has AVX2.
+if(FLOE_HOST_HAS_X86_64_V3)
+  get_target_property(fluid_dir floe_fluid SOURCE_DIR)
+  get_target_property(fluid_srcs floe_fluid SOURCES)
+  list(TRANSFORM fluid_srcs PREPEND ${fluid_dir}/)
+  foreach(level v2 v3)
+    add_executable(fluid_state_digest_${level} state_digest.cpp ${fluid_srcs}
+                   ${PROJECT_SOURCE_DIR}/sph/src/cell_grid.cpp
+                   ${PROJECT_SOURCE_DIR}/sph/src/snapshot_series.cpp
+                   ${PROJECT_SOURCE_DIR}/coupling/src/interface.cpp)
+    target_compile_options(fluid_state_digest_${level} PRIVATE -march=x86-64-${level})
+    target_include_directories(fluid_state_digest_${level} PRIVATE
+      ${fluid_dir}/include ${PROJECT_SOURCE_DIR}/sph/include ${PROJECT_SOURCE_DIR}/coupling/include)
+    target_link_libraries(fluid_state_digest_${level} PRIVATE floe_config Eigen3::Eigen
+                          OpenMP::OpenMP_CXX HDF5::HDF5)
+    floe_target_defaults(fluid_state_digest_${level})
+  endforeach()
+  add_test(NAME fluid.same_bits_at_x86_levels
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/compare_digests.sh
+                   $<TARGET_FILE:fluid_state_digest_v2> $<TARGET_FILE:fluid_state_digest_v3>)
+  set_tests_properties(fluid.same_bits_at_x86_levels PROPERTIES LABELS unit TIMEOUT 120)
+endif()
