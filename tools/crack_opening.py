@@ -1,0 +1,156 @@
+#!/usr/bin/python3
+"""How far a crack in the floe has opened, and whether water has come into it, per ice snapshot
+of a run: the separation model's effect (paper Section 5.1.6, Fig. 17) as numbers.
+
+At a place ALONG the floe (from its up-wave edge), the pairs of ice particles that were
+horizontal neighbours on the start lattice (one row, dx apart) within dx of the place are the
+pairs across the crack; a crack need not run straight down, so each row's opening is the
+largest of its pairs' (a pair's length now minus dx). The table gives, per snapshot, the
+smallest and the largest row opening (the smallest is the opening through the whole
+thickness) and the fluid particles in the openings: those inside a pair's segment, more than
+dx/2 from both of its ends and within dx/2 of the segment's line.
+
+The place defaults to the run's first fracture event (fracture_events.csv), else its breaking
+point (summary.json). The first ice snapshot must be the start lattice (snapshot 0 at t = 0).
+
+  tools/crack_opening.py RUN_DIR [--at ALONG_OVER_D] [--every K]
+
+Run with Debian's /usr/bin/python3 (numpy, h5py, yaml)."""
+import argparse
+import csv
+import json
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import run_folder  # noqa: E402
+
+TOOL = "crack_opening"
+
+
+def crack_place(run):
+    """(along / D, what it is) of the run's first fracture event, else its breaking point; None."""
+    path = os.path.join(run, "fracture_events.csv")
+    if os.path.exists(path):
+        with open(path) as f:
+            rows = list(csv.DictReader(f))
+        if rows:
+            return float(rows[0]["along_over_D"]), "first fracture event"
+    try:
+        with open(os.path.join(run, "summary.json")) as f:
+            bp = json.load(f).get("breaking_point_over_D")
+    except (OSError, ValueError):
+        bp = None
+    return (bp, "breaking point") if bp is not None else None
+
+
+def snapshot_pairs(run):
+    """The (ice, fluid) snapshot files of RUN in order."""
+    folder = os.path.join(run, "snapshots")
+    try:
+        names = os.listdir(folder)
+    except OSError as e:
+        sys.exit(f"{TOOL}: {e}; expected RUN_DIR/snapshots with ice_*.h5 and fluid_*.h5")
+    ice = sorted(n for n in names if n.startswith("ice_") and n.endswith(".h5"))
+    if not ice:
+        sys.exit(f"{TOOL}: {folder} has no ice_*.h5 snapshots")
+    return [(os.path.join(folder, n), os.path.join(folder, "fluid_" + n[4:])) for n in ice]
+
+
+def pairs_across(x0, y0, place_x, dx):
+    """{row: [(i, j), ...]}: start-lattice horizontal neighbours (x0[j] = x0[i] + dx, one row)
+    within dx of place_x, i.e. x0[i] < place_x + dx and x0[j] > place_x - dx."""
+    rows = {}
+    for i in np.flatnonzero((x0 < place_x + dx) & (x0 > place_x - 2.0 * dx)):
+        j = np.flatnonzero((np.abs(y0 - y0[i]) < 0.1 * dx) & (np.abs(x0 - x0[i] - dx) < 0.1 * dx))
+        if j.size:
+            rows.setdefault(int(round(y0[i] / dx)), []).append((int(i), int(j[0])))
+    return rows
+
+
+def opening_at(ice_x, ice_y, rows, dx, fx=None, fy=None):
+    """(smallest row opening, largest row opening, fluid particles in the openings)."""
+    row_open, inside = [], set()
+    for pairs in rows.values():
+        best = -np.inf
+        for i, j in pairs:
+            ex, ey = ice_x[j] - ice_x[i], ice_y[j] - ice_y[i]
+            length = float(np.hypot(ex, ey))
+            best = max(best, length - dx)
+            if fx is None or length <= 2.0 * dx:  # no room for a fluid particle between the ends
+                continue
+            ux, uy = ex / length, ey / length
+            along = (fx - ice_x[i]) * ux + (fy - ice_y[i]) * uy
+            across = -(fx - ice_x[i]) * uy + (fy - ice_y[i]) * ux
+            hit = (along > 0.5 * dx) & (along < length - 0.5 * dx) & (np.abs(across) < 0.5 * dx)
+            inside.update(np.flatnonzero(hit).tolist())
+        row_open.append(best)
+    return min(row_open), max(row_open), len(inside)
+
+
+def opening_series(run, along_over_d=None, every=1):
+    """(place along / D, what it is, [(t / sqrt(D/g), smallest, largest opening in m, fluid in
+    it), ...]) over the run's snapshots; exits naming what is missing."""
+    import h5py
+    case = run_folder.load_case(run, TOOL)
+    depth, gravity = run_folder.depth_and_gravity(case, TOOL)
+    try:
+        dx = run_folder.length_m(case["fluid"]["dx"], depth, "fluid.dx", TOOL)
+        edge = run_folder.length_m(case["ice"]["floe"]["left_edge"], depth, "ice.floe.left_edge", TOOL)
+    except (KeyError, TypeError):
+        sys.exit(f"{TOOL}: {run}/case.yaml has no fluid.dx or ice.floe.left_edge; expected the case of a coupled run")
+    what = "given"
+    if along_over_d is None:
+        found = crack_place(run)
+        if found is None:
+            sys.exit(f"{TOOL}: {run} has no fracture event and no breaking point; give the place with --at ALONG_OVER_D")
+        along_over_d, what = found
+    files = snapshot_pairs(run)
+    with h5py.File(files[0][0], "r") as h:
+        if float(h.attrs.get("time", 0.0)) != 0.0:
+            sys.exit(f"{TOOL}: {files[0][0]} is not the start (t = {h.attrs['time']} s); expected snapshot 0 at t = 0")
+        order = np.argsort(h["id"][:])
+        x0, y0 = h["x"][:][order], h["y"][:][order]
+    pairs = pairs_across(x0, y0, edge + along_over_d * depth, dx)
+    if not pairs:
+        sys.exit(f"{TOOL}: no ice particles on both sides of {along_over_d:g} D from the up-wave edge; "
+                 f"expected a place inside the floe")
+    t_unit = np.sqrt(depth / gravity)
+    rows = []
+    for ice_file, fluid_file in files[::every]:
+        with h5py.File(ice_file, "r") as h:
+            order = np.argsort(h["id"][:])
+            t = float(h.attrs.get("time", "nan"))
+            ix, iy = h["x"][:][order], h["y"][:][order]
+        fx = fy = None
+        if os.path.exists(fluid_file):
+            with h5py.File(fluid_file, "r") as h:
+                fx, fy = h["x"][:], h["y"][:]
+        lo, hi, wet = opening_at(ix, iy, pairs, dx, fx, fy)
+        rows.append((t / t_unit, lo, hi, wet))
+    return along_over_d, what, rows
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("run", help="a run's output folder")
+    p.add_argument("--at", type=float, help="the place, along the floe from its up-wave edge, in D")
+    p.add_argument("--every", type=int, default=1, help="every K-th snapshot (default 1)")
+    a = p.parse_args()
+    if a.every < 1:
+        p.error(f"--every {a.every}: expected a whole number of at least 1")
+    place, what, rows = opening_series(a.run, a.at, a.every)
+    case = run_folder.load_case(a.run, TOOL)
+    depth, _ = run_folder.depth_and_gravity(case, TOOL)
+    dx = run_folder.length_m(case["fluid"]["dx"], depth, "fluid.dx", TOOL)
+    print(f"crack at {place:.4g} D from the up-wave edge ({what}); openings in mm and in dx")
+    print(f"{'t / sqrt(D/g)':>14} {'smallest':>16} {'largest':>16} {'fluid in it':>12}")
+    for t, lo, hi, wet in rows:
+        print(f"{t:14.3f} {lo * 1e3:9.2f} ({lo / dx:4.2f}) {hi * 1e3:9.2f} ({hi / dx:4.2f}) {wet:12d}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
