@@ -90,9 +90,10 @@ def opening_at(ice_x, ice_y, rows, dx, fx=None, fy=None):
     return min(row_open), max(row_open), len(inside)
 
 
-def opening_series(run, along_over_d=None, every=1):
-    """(place along / D, what it is, [(t / sqrt(D/g), smallest, largest opening in m, fluid in
-    it), ...]) over the run's snapshots; exits naming what is missing."""
+def opening_series(run, along_over_d=None, every=1, last_only=False):
+    """(place along / D, what it is, dx in m, [(t / sqrt(D/g), smallest, largest opening in m,
+    fluid in it), ...]) over the run's snapshots (the last one only, with last_only); exits
+    naming what is missing."""
     import h5py
     case = run_folder.load_case(run, TOOL)
     depth, gravity = run_folder.depth_and_gravity(case, TOOL)
@@ -119,7 +120,7 @@ def opening_series(run, along_over_d=None, every=1):
                  f"expected a place inside the floe")
     t_unit = np.sqrt(depth / gravity)
     rows = []
-    for ice_file, fluid_file in files[::every]:
+    for ice_file, fluid_file in (files[-1:] if last_only else files[::every]):
         with h5py.File(ice_file, "r") as h:
             order = np.argsort(h["id"][:])
             t = float(h.attrs.get("time", "nan"))
@@ -130,7 +131,7 @@ def opening_series(run, along_over_d=None, every=1):
                 fx, fy = h["x"][:], h["y"][:]
         lo, hi, wet = opening_at(ix, iy, pairs, dx, fx, fy)
         rows.append((t / t_unit, lo, hi, wet))
-    return along_over_d, what, rows
+    return along_over_d, what, dx, rows
 
 
 def main():
@@ -141,10 +142,7 @@ def main():
     a = p.parse_args()
     if a.every < 1:
         p.error(f"--every {a.every}: expected a whole number of at least 1")
-    place, what, rows = opening_series(a.run, a.at, a.every)
-    case = run_folder.load_case(a.run, TOOL)
-    depth, _ = run_folder.depth_and_gravity(case, TOOL)
-    dx = run_folder.length_m(case["fluid"]["dx"], depth, "fluid.dx", TOOL)
+    place, what, dx, rows = opening_series(a.run, a.at, a.every)
     print(f"crack at {place:.4g} D from the up-wave edge ({what}); openings in mm and in dx")
     print(f"{'t / sqrt(D/g)':>14} {'smallest':>16} {'largest':>16} {'fluid in it':>12}")
     for t, lo, hi, wet in rows:

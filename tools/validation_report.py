@@ -39,6 +39,9 @@ VARIANTS = ("_no_treatment: run.schedule=per_substep_force (Section 5.1.5); _no_
 
 SOLITARY = (("solitary_h015", 0.15), ("solitary_h0225", 0.225), ("solitary_h030", 0.3))
 FOCUSED = (("focused_a005", 0.05), ("focused_a0075", 0.075), ("focused_a010", 0.1))
+# Section 5.1.6: runs with the separation model and without it. The paper's pair is case B; our
+# reduced case B does not part by Eq. 40, the solitary H = 0.3 D does, so it is the second pair.
+SEPARATION = (("case_b", "case_b_no_separation"), ("solitary_h030", "solitary_h030_no_separation"))
 SUMMARY_KEYS = ("status", "depth_m", "fracture_length_over_D", "pieces", "piece_lengths_m",
                 "fracture_events", "t_end_nd", "wall_seconds", "fragments", "max_plastic_strain",
                 "breaking_point_over_D", "t_end_s", "cracks", "through_cracks", "pieces_by_cracks",
@@ -308,6 +311,24 @@ def crack_text(digest, experiment=None):
     return f"{x:.3g}{err}, {e:.3g} at {fmt(t, 3)}"
 
 
+def opening_last(runs, name):
+    """The last snapshot's crack opening (tools/crack_opening.py) at the first fracture event of
+    the pair's run with separation (both runs of a pair at one place), else at the run's own
+    breaking point: {place_over_D, t, smallest_over_dx, largest_over_dx, fluid}; None for a run
+    outside SEPARATION, or without snapshots, a place or h5py."""
+    if not any(name in pair for pair in SEPARATION):
+        return None
+    try:
+        import crack_opening  # beside this script, so on its sys.path
+        with_sep = crack_opening.crack_place(os.path.join(runs, name.replace("_no_separation", "")))
+        place = with_sep[0] if with_sep and with_sep[1] == "first fracture event" else None
+        place, _, dx, rows = crack_opening.opening_series(os.path.join(runs, name), place, last_only=True)
+    except (ImportError, SystemExit):
+        return None
+    t, lo, hi, wet = rows[-1]
+    return {"place_over_D": place, "t": t, "smallest_over_dx": lo / dx, "largest_over_dx": hi / dx, "fluid": wet}
+
+
 def digest(runs, name):
     """Everything the report shows of the run folder RUNS/NAME, or None when it has neither a
     summary nor a time series."""
@@ -327,7 +348,8 @@ def digest(runs, name):
             "progress": None if summary else prog, "dx_over_D": dx, "tank_over_D": tank,
             "wall_seconds": wall, "legs": legs, "first_plastic": fp,
             "first_yield": fy["yield"], "peak_tension": fy["peak"],
-            "crack": fy["crack"], "incident_wave": incident_wave(runs, name, fp[0] if fp else None)}
+            "crack": fy["crack"], "incident_wave": incident_wave(runs, name, fp[0] if fp else None),
+            "opening": opening_last(runs, name)}
 
 
 def advancement(d):
@@ -355,6 +377,7 @@ def best_digests(runs_dirs, archive):
     """name -> the most advanced digest among the run folders and the archive (a fresh one wins a
     tie); with an archive, the fresh winners are written into it."""
     names = REGULAR + tuple(n for n, _ in SOLITARY + FOCUSED)
+    names += tuple(n for pair in SEPARATION for n in pair if n not in names)
     best = {}
     for name in names:
         chosen = load_archived(archive, name) if archive else None
@@ -490,6 +513,28 @@ def main():
             continue
         lf, kind = first_piece_length(s)
         lines.append(f"| {h} | {pieces_text(s)} | {fmt(lf)}{kind} | {crack_text(best[name])} | {status_text(s)} |")
+    lines += ["", "## Separation model (Section 5.1.6, Fig. 17)", "",
+              "Each pair is one case with the separation model (Eq. 40 breaks a stretched bond) and without it "
+              "(ice.separation=false). The opening is measured at the first fracture event of the run with the "
+              "model, for both (tools/crack_opening.py): per row of the floe the largest stretch, beyond dx, of "
+              "the start lattice's neighbour pairs within dx of that place; the smallest row's is the opening "
+              "through the thickness. The fluid particles are those inside the opening.", "",
+              "| run | separation | pieces (by cracks through the thickness) | crack at, from the up-wave edge / D | last snapshot t / sqrt(D/g) "
+              "| opening through the thickness / dx | largest row opening / dx | fluid particles in the opening | status |",
+              "|---|---|---|---|---|---|---|---|---|"]
+    for pair in SEPARATION:
+        for name in pair:
+            d = best.get(name) or {}
+            s = d.get("summary")
+            o = d.get("opening")
+            sep = "no" if name.endswith("_no_separation") else "yes"
+            status = status_text(s) if s else progress_text(d) or "not run"
+            if o is None:
+                lines.append(f"| {name} | {sep} | {pieces_text(s) if s else 'missing'} | | | | | | {status} |")
+                continue
+            lines.append(f"| {name} | {sep} | {pieces_text(s) if s else '-'} | {fmt(o['place_over_D'])} | "
+                         f"{fmt(o['t'], 4)} | {o['smallest_over_dx']:.2f} | {o['largest_over_dx']:.2f} | "
+                         f"{o['fluid']} | {status} |")
     lines += ["", "## Focused wave groups: piece count (Section 5.3, Fig. 22)", "",
               "| A_f / D | pieces (by cracks through the thickness) | status |", "|---|---|---|"]
     for name, af in FOCUSED:

@@ -58,8 +58,8 @@ class CrackOpening(unittest.TestCase):
         self.tmp.cleanup()
 
     def test_a_cut_pulled_apart_opens_through_the_thickness_with_water_in_it(self):
-        place, what, rows = crack_opening.opening_series(self.run, 0.5)
-        self.assertEqual((place, what), (0.5, "given"))
+        place, what, dx, rows = crack_opening.opening_series(self.run, 0.5)
+        self.assertEqual((place, what, dx), (0.5, "given", DX))
         self.assertEqual([r[0] for r in rows], [0.0, 1.0, 2.0])
         t, lo, hi, wet = rows[0]
         self.assertAlmostEqual(lo, 0.0, places=12)
@@ -71,7 +71,8 @@ class CrackOpening(unittest.TestCase):
         self.assertEqual(wet, 1)
 
     def test_a_hinge_opens_at_the_top_more_than_at_the_bottom(self):
-        _, _, rows = crack_opening.opening_series(self.run, 0.5)
+        _, _, _, rows = crack_opening.opening_series(self.run, 0.5)
+        self.assertEqual(crack_opening.opening_series(self.run, 0.5, last_only=True)[3], rows[-1:])
         _, lo, hi, _ = rows[2]
         # Row y = 0.05 and 0.25 m: the pair (0.45, 0.55) turned 0.2 rad about (0.5, 0).
         def gap(y):

@@ -71,8 +71,14 @@ class SyntheticRuns(unittest.TestCase):
     def tearDown(self):
         self.tmp.cleanup()
 
-    def row(self, name):
-        rows = [line for line in self.text.split("## Runs")[0].splitlines() if line.startswith(f"| {name} |")]
+    def row(self, name, separation=False):
+        """The cells of NAME's row: in the separation model's table, or else in any other table
+        (the separation table repeats its runs' names)."""
+        text = self.text.split("## Runs")[0]
+        before, title, after = text.partition("## Separation model")
+        table, _, rest = after.partition("\n## ")
+        text = title + table if separation else before + rest
+        rows = [line for line in text.splitlines() if line.startswith(f"| {name} |")]
         self.assertEqual(len(rows), 1, self.text)
         return [c.strip() for c in rows[0].strip("|").split("|")]
 
@@ -157,6 +163,42 @@ class ValidationReport(SyntheticRuns):
         self.assertEqual(self.row("0.3")[1:3], ["2 (2 by cracks)", "1.25"])
         self.assertEqual(self.row("0.15")[1:3], ["1 (2 by cracks)", "1.5 (through crack)"])
         self.assertEqual(self.row("0.225")[1:3], ["1 (1 by cracks)", "-"])
+
+    def test_the_separation_pairs_give_the_opening_at_the_first_fracture_of_the_run_with_the_model(self):
+        # A floe of 10 x 2 particles, dx = 0.1 m, from x = 0: with the model it parted at 0.5 m
+        # (1.25 D) and opened 3 dx with a fluid particle inside; without it the same place opened
+        # 0.5 dx at the top row and 0.1 dx at the bottom, and no fluid came in.
+        def run(name, shift_bottom, shift_top, fluid_x, summary, events):
+            folder = os.path.join(self.runs, name)
+            os.makedirs(os.path.join(folder, "snapshots"))
+            with open(os.path.join(folder, "case.yaml"), "w") as f:
+                f.write("units: {D: 0.4}\nfluid: {dx: 0.1}\nice:\n  floe: {left_edge: 0 D}\n")
+            with open(os.path.join(folder, "summary.json"), "w") as f:
+                json.dump(dict({"status": "completed", "depth_m": 0.4, "t_end_nd": 28.0}, **summary), f)
+            if events:
+                with open(os.path.join(folder, "fracture_events.csv"), "w") as f:
+                    f.write("t_s,t_nd,x_m,along_m,along_over_D\n1.0,1.58,0.5,0.5,1.25\n")
+            gx, gy = np.meshgrid(0.05 + 0.1 * np.arange(10), [0.05, 0.15])
+            x0, y0 = gx.ravel(), gy.ravel()
+            shift = np.where(y0 > 0.1, shift_top, shift_bottom) * (x0 > 0.5)
+            for k, (t, dxs) in enumerate(((0.0, 0.0 * shift), ((0.4 / 9.81) ** 0.5, shift))):  # t = 1 sqrt(D/g)
+                with h5py.File(os.path.join(folder, "snapshots", f"ice_{k:06d}.h5"), "w") as h:
+                    h.attrs["time"] = t
+                    h["id"], h["x"], h["y"] = np.arange(x0.size), x0 + dxs, y0
+                    h["plastic_strain"] = np.zeros(x0.size)
+                with h5py.File(os.path.join(folder, "snapshots", f"fluid_{k:06d}.h5"), "w") as h:
+                    h.attrs["time"] = t
+                    h["x"], h["y"] = np.asarray([fluid_x if k else 5.0]), np.asarray([0.05])
+        run("solitary_h030", 0.3, 0.3, 0.65, {"pieces": 2, "fracture_length_over_D": 1.25}, True)
+        run("solitary_h030_no_separation", 0.01, 0.05, 0.5, {"pieces": 1}, False)
+        self.rerun()
+        self.assertEqual(self.row("solitary_h030", separation=True)[1:8],
+                         ["yes", "2", "1.25", "1", "3.00", "3.00", "1"])
+        self.assertEqual(self.row("solitary_h030_no_separation", separation=True)[1:8],
+                         ["no", "1", "1.25", "1", "0.10", "0.50", "0"])
+        # The paper's pair, case B, is listed whether or not it was run.
+        self.assertEqual(self.row("case_b_no_separation", separation=True)[1:3], ["no", "1"])
+        self.assertEqual(self.row("case_b", separation=True)[1], "yes")
 
     def test_the_incident_wave_before_the_yield_from_the_two_probes(self):
         # D = 9.81 m: sqrt(D/g) = 1 s. Incident height 0.9 H, reflection 0.2 until the yield at
