@@ -20,14 +20,34 @@ add_compile_options(-ffp-contract=off)
 
 # The x86-64 level the programs are built for. v3 (AVX2) runs the fluid's pair loops 4 pairs
 # per instruction instead of 2 (about 1.2x per step on 2 threads, docs/fluid-model.md); the
-# loops give the same bits at either level (test fluid.same_bits_at_x86_levels), so a run's
-# results do not depend on this choice, only its speed. auto: v3 where the build machine can
-# run it, else v2.
+# loops give the same bits at either level (test fluid.same_bits_at_x86_levels), so a
+# simulation's results do not depend on this choice, only its speed. auto: v3 where the build
+# machine can run it, else v2. Set it by hand when the programs run on other hosts than the
+# one that builds them (deploy/README.md); none leaves -march to CMAKE_CXX_FLAGS.
 set(FLOE_X86_LEVEL "auto" CACHE STRING "x86-64 level for -march: auto, v2, v3 or none")
 set_property(CACHE FLOE_X86_LEVEL PROPERTY STRINGS auto v2 v3 none)
-include(CheckCXXSourceRuns)
-check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }"
-                      FLOE_HOST_HAS_X86_64_V3)
+# Can this machine run x86-64-v3 code? Built at that level and run: the features it needs one by
+# one (GCC 12 and clang 14 both know these names), then an AVX2 instruction. Not when
+# cross-compiling (nothing to run), and for other processors the answer is no.
+set(FLOE_HOST_HAS_X86_64_V3 OFF)
+if(NOT CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -march=x86-64-v3)
+  check_cxx_source_runs([=[
+    #include <immintrin.h>
+    int main() {
+      __builtin_cpu_init();
+      if (!(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+            __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("avx"))) return 1;
+      volatile double a = 2.0;
+      __m256d v = _mm256_sqrt_pd(_mm256_set1_pd(a));
+      return _mm256_cvtsd_f64(v) > 1.0 ? 0 : 1;
+    }]=] FLOE_HOST_RUNS_X86_64_V3)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(FLOE_HOST_RUNS_X86_64_V3)
+    set(FLOE_HOST_HAS_X86_64_V3 ON)
+  endif()
+endif()
 if(FLOE_X86_LEVEL STREQUAL "auto")
   if(FLOE_HOST_HAS_X86_64_V3)
     set(floe_level v3)

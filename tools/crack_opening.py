@@ -66,12 +66,14 @@ def pairs_across(x0, y0, place_x, dx):
     for i in np.flatnonzero((x0 < place_x + dx) & (x0 > place_x - 2.0 * dx)):
         j = np.flatnonzero((np.abs(y0 - y0[i]) < 0.1 * dx) & (np.abs(x0 - x0[i] - dx) < 0.1 * dx))
         if j.size:
-            rows.setdefault(int(round(y0[i] / dx)), []).append((int(i), int(j[0])))
+            # Rows sit at half-integer multiples of dx: key them from the lowest row.
+            rows.setdefault(int(np.rint((y0[i] - y0.min()) / dx)), []).append((int(i), int(j[0])))
     return rows
 
 
 def opening_at(ice_x, ice_y, rows, dx, fx=None, fy=None):
-    """(smallest row opening, largest row opening, fluid particles in the openings)."""
+    """(smallest row opening, largest row opening, fluid particles in the openings; None
+    without the fluid's positions)."""
     row_open, inside = [], set()
     for pairs in rows.values():
         best = -np.inf
@@ -87,13 +89,13 @@ def opening_at(ice_x, ice_y, rows, dx, fx=None, fy=None):
             hit = (along > 0.5 * dx) & (along < length - 0.5 * dx) & (np.abs(across) < 0.5 * dx)
             inside.update(np.flatnonzero(hit).tolist())
         row_open.append(best)
-    return min(row_open), max(row_open), len(inside)
+    return min(row_open), max(row_open), (None if fx is None else len(inside))
 
 
 def opening_series(run, along_over_d=None, every=1, last_only=False):
     """(place along / D, what it is, dx in m, [(t / sqrt(D/g), smallest, largest opening in m,
-    fluid in it), ...]) over the run's snapshots (the last one only, with last_only); exits
-    naming what is missing."""
+    fluid in it or None without a fluid snapshot), ...]) over the run's snapshots (the last one
+    only, with last_only); exits naming what is missing. Particles are matched by id."""
     import h5py
     case = run_folder.load_case(run, TOOL)
     depth, gravity = run_folder.depth_and_gravity(case, TOOL)
@@ -112,8 +114,9 @@ def opening_series(run, along_over_d=None, every=1, last_only=False):
     with h5py.File(files[0][0], "r") as h:
         if float(h.attrs.get("time", 0.0)) != 0.0:
             sys.exit(f"{TOOL}: {files[0][0]} is not the start (t = {h.attrs['time']} s); expected snapshot 0 at t = 0")
-        order = np.argsort(h["id"][:])
-        x0, y0 = h["x"][:][order], h["y"][:][order]
+        ids0 = h["id"][:]
+        order = np.argsort(ids0)
+        ids0, x0, y0 = ids0[order], h["x"][:][order], h["y"][:][order]
     pairs = pairs_across(x0, y0, edge + along_over_d * depth, dx)
     if not pairs:
         sys.exit(f"{TOOL}: no ice particles on both sides of {along_over_d:g} D from the up-wave edge; "
@@ -122,12 +125,17 @@ def opening_series(run, along_over_d=None, every=1, last_only=False):
     rows = []
     for ice_file, fluid_file in (files[-1:] if last_only else files[::every]):
         with h5py.File(ice_file, "r") as h:
-            order = np.argsort(h["id"][:])
+            ids = h["id"][:]
+            order = np.argsort(ids)
+            if not np.array_equal(ids[order], ids0):
+                sys.exit(f"{TOOL}: {ice_file} holds other ice particles than {files[0][0]}; expected the same ids")
             t = float(h.attrs.get("time", "nan"))
             ix, iy = h["x"][:][order], h["y"][:][order]
         fx = fy = None
         if os.path.exists(fluid_file):
             with h5py.File(fluid_file, "r") as h:
+                if float(h.attrs.get("time", t)) != t:
+                    sys.exit(f"{TOOL}: {fluid_file} is at t = {h.attrs['time']} s, its ice snapshot at {t} s")
                 fx, fy = h["x"][:], h["y"][:]
         lo, hi, wet = opening_at(ix, iy, pairs, dx, fx, fy)
         rows.append((t / t_unit, lo, hi, wet))
@@ -146,7 +154,8 @@ def main():
     print(f"crack at {place:.4g} D from the up-wave edge ({what}); openings in mm and in dx")
     print(f"{'t / sqrt(D/g)':>14} {'smallest':>16} {'largest':>16} {'fluid in it':>12}")
     for t, lo, hi, wet in rows:
-        print(f"{t:14.3f} {lo * 1e3:9.2f} ({lo / dx:4.2f}) {hi * 1e3:9.2f} ({hi / dx:4.2f}) {wet:12d}")
+        wet_text = "-" if wet is None else str(wet)
+        print(f"{t:14.3f} {lo * 1e3:9.2f} ({lo / dx:4.2f}) {hi * 1e3:9.2f} ({hi / dx:4.2f}) {wet_text:>12}")
     return 0
 
 

@@ -23,7 +23,8 @@
 #          still water (docs/coupling.md, "Case A's floe in still water"), at D/60 and at D/80.
 # RUN names (default: all): case_a case_b case_a_surface_strength case_b_surface_strength
 #          case_a_no_treatment case_a_surface_strength_no_treatment case_b_no_separation
-#          case_b_surface_strength_beat_phase solitary_h015 solitary_h0225 solitary_h030 focused_a005 focused_a0075 focused_a010.
+#          case_b_surface_strength_beat_phase solitary_h015 solitary_h0225 solitary_h030
+#          solitary_h030_no_separation focused_a005 focused_a0075 focused_a010.
 #          Variants combine: case_a_surface_strength_no_treatment is the surface reading without
 #          the frozen-force treatment. A variant can branch from a kept checkpoint of its base run
 #          taken before its physics mattered (README, "branch a run"; docs/validation-notes.md).
@@ -41,7 +42,7 @@ bin=${FLOECOUPLER:-$here/build/release/bin/floecoupler}
 case $profile in paper|reduced) ;; *) echo "run_paper_validation: profile '$profile': expected paper or reduced" >&2; exit 2;; esac
 all=(case_a case_b case_b_surface_strength case_a_surface_strength solitary_h015 solitary_h030 solitary_h0225
      case_b_no_separation case_a_no_treatment case_a_surface_strength_no_treatment
-     case_b_surface_strength_beat_phase focused_a005 focused_a0075 focused_a010)
+     case_b_surface_strength_beat_phase solitary_h030_no_separation focused_a005 focused_a0075 focused_a010)
 (( $# > 0 )) && all=("$@")
 mkdir -p "$runs"
 

@@ -313,9 +313,10 @@ def crack_text(digest, experiment=None):
 
 def opening_last(runs, name):
     """The last snapshot's crack opening (tools/crack_opening.py) at the first fracture event of
-    the pair's run with separation (both runs of a pair at one place), else at the run's own
-    breaking point: {place_over_D, t, smallest_over_dx, largest_over_dx, fluid}; None for a run
-    outside SEPARATION, or without snapshots, a place or h5py."""
+    the pair's run with separation when that run is in RUNS too (both runs of a pair at one
+    place), else at the run's own first fracture event or breaking point: {place_over_D, t,
+    smallest_over_dx, largest_over_dx, fluid (None: no fluid snapshot)}; None for a run outside
+    SEPARATION, or without snapshots, a place or h5py, or with a snapshot being written."""
     if not any(name in pair for pair in SEPARATION):
         return None
     try:
@@ -323,7 +324,7 @@ def opening_last(runs, name):
         with_sep = crack_opening.crack_place(os.path.join(runs, name.replace("_no_separation", "")))
         place = with_sep[0] if with_sep and with_sep[1] == "first fracture event" else None
         place, _, dx, rows = crack_opening.opening_series(os.path.join(runs, name), place, last_only=True)
-    except (ImportError, SystemExit):
+    except (ImportError, SystemExit, OSError, KeyError, ValueError):
         return None
     t, lo, hi, wet = rows[-1]
     return {"place_over_D": place, "t": t, "smallest_over_dx": lo / dx, "largest_over_dx": hi / dx, "fluid": wet}
@@ -516,7 +517,8 @@ def main():
     lines += ["", "## Separation model (Section 5.1.6, Fig. 17)", "",
               "Each pair is one case with the separation model (Eq. 40 breaks a stretched bond) and without it "
               "(ice.separation=false). The opening is measured at the first fracture event of the run with the "
-              "model, for both (tools/crack_opening.py): per row of the floe the largest stretch, beyond dx, of "
+              "model, for both, where the two folders were digested together (else at each run's own first "
+              "fracture event or breaking point; the place is in the table) (tools/crack_opening.py): per row of the floe the largest stretch, beyond dx, of "
               "the start lattice's neighbour pairs within dx of that place; the smallest row's is the opening "
               "through the thickness. The fluid particles are those inside the opening.", "",
               "| run | separation | pieces (by cracks through the thickness) | crack at, from the up-wave edge / D | last snapshot t / sqrt(D/g) "
@@ -534,7 +536,7 @@ def main():
                 continue
             lines.append(f"| {name} | {sep} | {pieces_text(s) if s else '-'} | {fmt(o['place_over_D'])} | "
                          f"{fmt(o['t'], 4)} | {o['smallest_over_dx']:.2f} | {o['largest_over_dx']:.2f} | "
-                         f"{o['fluid']} | {status} |")
+                         f"{'-' if o['fluid'] is None else o['fluid']} | {status} |")
     lines += ["", "## Focused wave groups: piece count (Section 5.3, Fig. 22)", "",
               "| A_f / D | pieces (by cracks through the thickness) | status |", "|---|---|---|"]
     for name, af in FOCUSED:

@@ -1,11 +1,12 @@
-// Prints a digest of a fluid run's state bits: a dam break (free surface, walls, splashes)
-// of about 5,000 particles, 80 steps at the Eq. 15 bound. Built once per x86-64 level
-// (tests/fluid/CMakeLists.txt); fluid.same_bits_at_x86_levels compares the digests.
+// Prints the pair loops' lane count, then a digest of a fluid run's state bits: a dam break
+// (free surface, walls, splashes) of 5,000 particles, 80 steps at the Eq. 15 bound. Built once
+// per x86-64 level (tests/fluid/CMakeLists.txt); fluid.same_bits_at_x86_levels compares them.
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <vector>
 
+#include "floe/fluid/simd.hpp"
 #include "floe/fluid/solver.hpp"
 
 namespace {
@@ -33,6 +34,7 @@ int main() {
   const auto& p = s.particles();
   std::uint64_t h = 14695981039346656037ull;
   for (const auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.rho, &p.p, &p.ax, &p.ay}) mix(h, *v);
+  std::printf("lanes %d\n", floe::fluid::simd::lanes);
   std::printf("%016llx %zu particles, t = %.17g s\n", static_cast<unsigned long long>(h),
               p.size(), s.time());
   return 0;

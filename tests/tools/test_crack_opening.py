@@ -83,6 +83,35 @@ class CrackOpening(unittest.TestCase):
         self.assertAlmostEqual(hi, gap(0.25), places=12)
         self.assertLess(lo, hi)
 
+    def test_each_row_is_its_own_even_where_the_hinge_is_at_the_top(self):
+        # Rows at y = 0.05, 0.15, 0.25 m: turned about the top (0.5, 0.3), the bottom opens most
+        # and the top row least; a bottom-up key rounding half-integers would merge two rows.
+        snaps = os.path.join(self.run, "snapshots")
+        for k in (1, 2):
+            os.remove(os.path.join(snaps, f"ice_{k:06d}.h5"))
+            os.remove(os.path.join(snaps, f"fluid_{k:06d}.h5"))
+        gx, gy = np.meshgrid(0.05 + DX * np.arange(10), 0.05 + DX * np.arange(3))
+        x0, y0 = gx.ravel(), gy.ravel()
+        c, s = np.cos(0.2), np.sin(0.2)
+        rx, ry = x0 - 0.5, y0 - 0.3
+        right = x0 > 0.5
+        write_snapshot(snaps, 1, 1.0, np.where(right, 0.5 + c * rx - s * ry, x0),
+                       np.where(right, 0.3 + s * rx + c * ry, y0), [2.0], [2.0])
+        _, _, _, rows = crack_opening.opening_series(self.run, 0.5)
+
+        def gap(y):  # the pair (0.45, 0.55) in the row at y
+            jx, jy = 0.5 + c * 0.05 - s * (y - 0.3), 0.3 + s * 0.05 + c * (y - 0.3)
+            return np.hypot(jx - 0.45, jy - y) - DX
+        _, lo, hi, _ = rows[1]
+        self.assertAlmostEqual(lo, gap(0.25), places=12)
+        self.assertAlmostEqual(hi, gap(0.05), places=12)
+
+    def test_without_a_fluid_snapshot_the_water_is_unknown_not_zero(self):
+        os.remove(os.path.join(self.run, "snapshots", "fluid_000001.h5"))
+        _, _, _, rows = crack_opening.opening_series(self.run, 0.5)
+        self.assertIsNone(rows[1][3])
+        self.assertEqual(rows[2][3], 0)
+
     def test_the_place_comes_from_the_first_fracture_event(self):
         with open(os.path.join(self.run, "fracture_events.csv"), "w") as f:
             f.write("t_s,t_nd,x_m,along_m,along_over_D\n1.0,1.0,0.52,0.52,0.52\n1.5,1.5,0.8,0.8,0.8\n")
