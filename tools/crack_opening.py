@@ -134,7 +134,8 @@ def opening_series(run, along_over_d=None, every=1, last_only=False):
         fx = fy = None
         if os.path.exists(fluid_file):
             with h5py.File(fluid_file, "r") as h:
-                if float(h.attrs.get("time", t)) != t:
+                # The solvers sum their own steps, so their clocks differ in the last digits.
+                if abs(float(h.attrs.get("time", t)) - t) > 1e-6 * max(1.0, abs(t)):
                     sys.exit(f"{TOOL}: {fluid_file} is at t = {h.attrs['time']} s, its ice snapshot at {t} s")
                 fx, fy = h["x"][:], h["y"][:]
         lo, hi, wet = opening_at(ix, iy, pairs, dx, fx, fy)

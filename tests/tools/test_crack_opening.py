@@ -112,6 +112,17 @@ class CrackOpening(unittest.TestCase):
         self.assertIsNone(rows[1][3])
         self.assertEqual(rows[2][3], 0)
 
+    def test_a_fluid_snapshot_of_another_time_is_refused(self):
+        snaps = os.path.join(self.run, "snapshots")
+        with h5py.File(os.path.join(snaps, "fluid_000001.h5"), "r+") as h:
+            h.attrs["time"] = 1.0 + 1e-12  # the solvers' clocks: the same time to round-off
+        self.assertEqual(crack_opening.opening_series(self.run, 0.5)[3][1][3], 1)
+        with h5py.File(os.path.join(snaps, "fluid_000001.h5"), "r+") as h:
+            h.attrs["time"] = 1.5
+        r = subprocess.run([sys.executable, TOOL, self.run, "--at", "0.5"], capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("fluid_000001.h5 is at t = 1.5 s, its ice snapshot at 1.0 s", r.stderr)
+
     def test_the_place_comes_from_the_first_fracture_event(self):
         with open(os.path.join(self.run, "fracture_events.csv"), "w") as f:
             f.write("t_s,t_nd,x_m,along_m,along_over_D\n1.0,1.0,0.52,0.52,0.52\n1.5,1.5,0.8,0.8,0.8\n")
