@@ -385,6 +385,10 @@ void Run::resume_from(const fs::path& folder) {
   series_->restore(c.columns, c.rows);
   next_snapshot_ = c.next_snapshot;
   next_output_s_ = c.next_output_s;
+  if (const std::size_t n = remove_snapshots_from(out_ / "snapshots", next_snapshot_))
+    std::cerr << "floecoupler: removed " << n << " snapshot files numbered " << next_snapshot_
+              << " and on from " << (out_ / "snapshots").string()
+              << ": they are of the steps after the checkpoint, which this run computes again\n";
   last_checkpoint_ = folder.string() + " (macro step " + std::to_string(c.state.macro_step) + ")";
 }
 

@@ -222,11 +222,28 @@ TEST(CoupledRun, ResumeFromAnOlderVersionsCheckpointKeepsItsColumns) {
   fs::remove_all(b);
 }
 
+std::size_t snapshot_files(const fs::path& out, const std::string& phase) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(out / "snapshots"))
+    if (e.path().filename().string().rfind(phase + "_", 0) == 0) ++n;
+  return n;
+}
+
+std::size_t xdmf_times(const fs::path& out, const std::string& phase) {
+  const std::string x = slurp(out / (phase + ".xdmf"));
+  std::size_t n = 0;
+  for (std::size_t at = x.find("<Time Value"); at != std::string::npos; at = x.find("<Time Value", at + 1)) ++n;
+  return n;
+}
+
 // Checkpoints at multiples of keep_checkpoints_every stay; a copy of the run pointed at one of
-// them (checkpoint/latest) and resumed is a branch that repeats the original's bits.
+// them (checkpoint/latest) and resumed is a branch that repeats the original's bits, and the
+// snapshots the original wrote after the branch point are gone from the branch's folder.
 TEST(CoupledRun, KeptCheckpointBranchesRepeatTheRun) {
   const fs::path a = scratch("kept"), b = scratch("branch");
-  const std::string keep = kSmall + " --set run.checkpoint_every=10 --set run.keep_checkpoints_every=20";
+  // A snapshot about every 9 macro steps.
+  const std::string keep = kSmall + " --set run.checkpoint_every=10 --set run.keep_checkpoints_every=20"
+                                    " --set run.output_interval=0.002";
   ASSERT_EQ(run("run " + kCase + " --out " + a.string() + keep + " --stop-after 50 --in-process", a.string() + ".log"), 0)
       << slurp(a.string() + ".log");
   for (int step : {20, 40, 50}) EXPECT_TRUE(fs::exists(checkpoint_at(a, step) / "fluid.bin")) << step;
@@ -237,6 +254,14 @@ TEST(CoupledRun, KeptCheckpointBranchesRepeatTheRun) {
             0)
       << slurp(b.string() + ".log");
   expect_same_checkpoints(a, b, 40, " in the branch resumed from step 20");
+  // The original's snapshots run to step 50, the branch's to step 40: the branch holds fewer,
+  // every one of them in its index, and its log says it removed the later ones.
+  for (const char* phase : {"fluid", "ice"}) {
+    EXPECT_GE(snapshot_files(a, phase), 5u) << phase;
+    EXPECT_LT(snapshot_files(b, phase), snapshot_files(a, phase)) << phase;
+    EXPECT_EQ(snapshot_files(b, phase), xdmf_times(b, phase)) << phase;
+  }
+  EXPECT_NE(slurp(b.string() + ".log").find("snapshot files numbered"), std::string::npos) << slurp(b.string() + ".log");
   fs::remove_all(a);
   fs::remove_all(b);
 }
