@@ -32,8 +32,7 @@
 # finished summary is resumed (floecoupler run --resume); delete its folder to run it again.
 # FLOE_RUN_ARGS adds options to every run, e.g. FLOE_RUN_ARGS=--in-process.
 # Two runners side by side, each with OMP_NUM_THREADS=1, make about 1.2x the steps of one runner
-# on both cores of a 2-core machine (docs/validation-notes.md, Wall time). Edit this script only
-# by writing a new file and renaming it over this one: a runner reads it while it runs.
+# on both cores of a 2-core machine (docs/validation-notes.md, Wall time).
 set -euo pipefail
 {  # bash reads a { } block whole before it runs it: editing this file during a run is safe
 runs=${1:?usage: tools/run_paper_validation.sh RUNS_DIR [paper|reduced] [RUN ...]}

@@ -1,7 +1,5 @@
 #include "floe/coordinator/outputs.hpp"
 
-#include <algorithm>
-
 #include <hdf5.h>
 
 #include <cmath>
@@ -67,24 +65,6 @@ void TimeSeries::write_hdf5() const {
   }
   H5Fclose(file);
   std::filesystem::rename(tmp, h5_path_);
-}
-
-std::size_t remove_snapshots_from(const std::filesystem::path& folder, std::size_t first_index) {
-  std::size_t removed = 0;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(folder, ec)) {
-    const std::string name = e.path().filename().string();
-    // <phase>_NNNNNN.h5: a phase word, an underscore, six digits (SnapshotSeries::write).
-    const std::size_t us = name.rfind('_');
-    if (us == std::string::npos || us == 0 || name.size() != us + 1 + 6 + 3 ||
-        name.compare(us + 7, 3, ".h5") != 0)
-      continue;
-    const std::string digits = name.substr(us + 1, 6);
-    if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) continue;
-    if (std::stoul(digits) < first_index) continue;
-    if (std::filesystem::remove(e.path(), ec)) ++removed;
-  }
-  return removed;
 }
 
 Json Json::object() { return Json{}; }

@@ -32,6 +32,7 @@
 #include "floe/coordinator/schedule.hpp"
 #include "floe/coordinator/stop_rules.hpp"
 #include "floe/fluid/wavemaker.hpp"
+#include "floe/sph/snapshot_series.hpp"
 #include "floe/fluid_service/handler.hpp"
 #include "floe/ice_service/handler.hpp"
 
@@ -385,7 +386,7 @@ void Run::resume_from(const fs::path& folder) {
   series_->restore(c.columns, c.rows);
   next_snapshot_ = c.next_snapshot;
   next_output_s_ = c.next_output_s;
-  if (const std::size_t n = remove_snapshots_from(out_ / "snapshots", next_snapshot_))
+  if (const std::size_t n = sph::SnapshotSeries::remove_from(out_, next_snapshot_))
     std::cerr << "floecoupler: removed " << n << " snapshot files numbered " << next_snapshot_
               << " and on from " << (out_ / "snapshots").string()
               << ": they are of the steps after the checkpoint, which this run computes again\n";

@@ -47,6 +47,26 @@ std::string number_text(double v) {
   return buf;
 }
 
+
+// <phase>_NNNNNN.h5: the one place the snapshot files' names are made and read.
+std::string file_name(const std::string& phase, std::size_t index) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%06zu.h5", phase.c_str(), index);
+  return name;
+}
+
+// The index of a snapshot file's name, or -1 for a name of another shape.
+long file_index(const std::string& name) {
+  const std::size_t us = name.rfind('_');
+  if (us == std::string::npos || us == 0 || name.size() != us + 1 + 6 + 3 || name.compare(us + 7, 3, ".h5") != 0)
+    return -1;
+  long index = 0;
+  for (std::size_t k = us + 1; k < us + 7; ++k) {
+    if (name[k] < '0' || name[k] > '9') return -1;
+    index = 10 * index + (name[k] - '0');
+  }
+  return index;
+}
 }  // namespace
 
 SnapshotSeries::SnapshotSeries(std::filesystem::path out_dir, std::string phase)
@@ -83,9 +103,7 @@ std::filesystem::path SnapshotSeries::write(double time_s, std::span<const IdCol
   for (const auto& c : ids) check_size(c.values.size(), c.name);
   if (!has_x || !has_y) throw std::invalid_argument("SnapshotSeries: columns need x and y");
 
-  char name[64];
-  std::snprintf(name, sizeof name, "%s_%06zu.h5", phase_.c_str(), entries_.size());
-  const std::string rel = std::string("snapshots/") + name;
+  const std::string rel = std::string("snapshots/") + file_name(phase_, entries_.size());
   const std::filesystem::path path = out_ / rel;
   {
     Handle file(H5Fcreate(path.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
@@ -174,9 +192,7 @@ herr_t collect_dataset(hid_t group, const char* name, const H5L_info_t*, void* o
 
 void SnapshotSeries::adopt_existing(std::size_t count) {
   while (entries_.size() < count) {
-    char name[64];
-    std::snprintf(name, sizeof name, "%s_%06zu.h5", phase_.c_str(), entries_.size());
-    const std::string rel = std::string("snapshots/") + name;
+    const std::string rel = std::string("snapshots/") + file_name(phase_, entries_.size());
     const std::filesystem::path path = out_ / rel;
     Handle file(H5Fopen(path.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
                 "open " + path.string() + " (a snapshot of the run being resumed)");
@@ -205,6 +221,17 @@ void SnapshotSeries::adopt_existing(std::size_t count) {
     entries_.push_back(std::move(e));
   }
   write_index();
+}
+
+std::size_t SnapshotSeries::remove_from(const std::filesystem::path& out_dir, std::size_t first_index) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(out_dir / "snapshots", ec)) {
+    const long index = file_index(e.path().filename().string());
+    if (index >= 0 && static_cast<std::size_t>(index) >= first_index && std::filesystem::remove(e.path(), ec))
+      ++removed;
+  }
+  return removed;
 }
 
 }  // namespace floe::sph

@@ -36,12 +36,6 @@ class TimeSeries {
   std::vector<std::vector<double>> rows_;
 };
 
-// A resumed run: removes the snapshot files <phase>_NNNNNN.h5 of `folder` numbered
-// `first_index` and on. They belong to the steps after the checkpoint, which the run computes
-// again (the same bits if the case is the same, another future if a --set changed it); left in
-// place, a tool that lists the folder would mix them with the new ones. Returns how many.
-std::size_t remove_snapshots_from(const std::filesystem::path& folder, std::size_t first_index);
-
 // A tiny JSON writer for summary.json: enough for nested objects, arrays, numbers, strings.
 class Json {
  public:

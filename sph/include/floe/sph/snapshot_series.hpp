@@ -36,6 +36,12 @@ class SnapshotSeries {
   // index (reading their time and datasets), so the next write continues the numbering.
   void adopt_existing(std::size_t count);
 
+  // A resumed run: removes <out>/snapshots/<phase>_NNNNNN.h5, every phase, numbered
+  // `first_index` and on. They belong to the steps after the checkpoint, which the run computes
+  // again (the same bits if the case is the same, another future if a --set changed it); left in
+  // place, a tool that lists the folder would mix them with the new ones. Returns how many.
+  static std::size_t remove_from(const std::filesystem::path& out_dir, std::size_t first_index);
+
  private:
   struct Entry {
     double time;
