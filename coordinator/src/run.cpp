@@ -138,6 +138,12 @@ class Run {
   bool reports_cracks() const {
     return peers_.ice && !std::isnan(scalar(state_.ice.diagnostics(), "crack_sites"));
   }
+  // The sweep's breaking test (Fig. 13): a chip at the floe's ends does not break the floe. An ice
+  // service that does not send the diagnostic is judged by its floe-wide largest strain.
+  double max_plastic_strain_away_from_ends() const {
+    const double away = scalar(state_.ice.diagnostics(), "max_plastic_strain_away_from_ends");
+    return std::isnan(away) ? state_.ice.max_plastic_strain() : away;
+  }
   void stop_services(const std::string& reason);
   void note_floe_lattice() const;  // says on stderr when whole particles change the floe's size
   void write_fracture_events(const std::vector<FractureEvent>& events, bool fresh) const;
@@ -531,6 +537,7 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   for (const auto& p : across) lengths.push(Json::number(breakup_.length_along(p)));
   j.set("piece_lengths_m", std::move(lengths));
   j.set("max_plastic_strain", Json::number(peers_.ice ? state_.ice.max_plastic_strain() : 0.0));
+  j.set("max_plastic_strain_away_from_ends", Json::number(peers_.ice ? max_plastic_strain_away_from_ends() : 0.0));
   // The paper measures the fracture length to the breaking point, where the accumulated plastic
   // strain is large (past 0.1, Section 5.1.2); a crack there may not have separated the pieces.
   const double breaking =
@@ -659,7 +666,7 @@ int Run::execute() {
                        static_cast<std::uint64_t>(state_.ice.ice().id_size()), static_cast<std::uint32_t>(breakup_.pieces_across())});
       if (peers_.ice) {
         const BreakupSoFar so_far{breakup_.events().empty() ? NAN : breakup_.events().front().t_s,
-                                  cracks_.first_through_t_s(), state_.ice.max_plastic_strain()};
+                                  cracks_.first_through_t_s(), max_plastic_strain_away_from_ends()};
         ended_by_ = stop_rule_met(case_.run, state_.time_s, so_far);
         if (!ended_by_.empty()) break;
       }

@@ -12,7 +12,7 @@ std::string stop_rule_met(const RunSettings& run, double t_s, const BreakupSoFar
       t_s >= b.first_through_crack_t_s + run.stop_after_crack_s)
     return "run.stop_after_crack after the first crack through the thickness";
   if (run.stop_at_plastic_strain > 0 && b.max_plastic_strain >= run.stop_at_plastic_strain)
-    return "run.stop_at_plastic_strain when the floe's largest plastic strain reached it";
+    return "run.stop_at_plastic_strain when the largest plastic strain away from the floe's ends reached it";
   return "";
 }
 

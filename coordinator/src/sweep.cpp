@@ -102,7 +102,7 @@ int sweep_command(const std::vector<std::string>& args) {
     return exit_bad_input;
   }
   const fs::path out = base.out_dir.empty() ? fs::path("out") / (name + "_sweep") : base.out_dir;
-  std::printf("sweep %s: rho g H / sigma_f from %g to %g by %g, broken at plastic strain >= %g\n", file.c_str(), from,
+  std::printf("sweep %s: rho g H / sigma_f from %g to %g by %g, broken at plastic strain >= %g away from the floe's ends\n", file.c_str(), from,
               to, step, strain);
   Json results = Json::array();
   double found = NAN;
@@ -166,14 +166,18 @@ int sweep_command(const std::vector<std::string>& args) {
       o.plots = false;
       rc = run_case(o);
     }
-    const double eps = summary_number(slurp_file(folder / "summary.json"), "max_plastic_strain");
-    std::printf("  rho g H / sigma_f = %.4f (H = %.5g m): %s, max plastic strain %.4g\n", ratio, height,
+    // Chips at the floe's ends do not break it; a summary of an older version has only the
+    // floe-wide value.
+    const std::string summary = slurp_file(folder / "summary.json");
+    double eps = summary_number(summary, "max_plastic_strain_away_from_ends");
+    if (std::isnan(eps)) eps = summary_number(summary, "max_plastic_strain");
+    std::printf("  rho g H / sigma_f = %.4f (H = %.5g m): %s, max plastic strain away from the ends %.4g\n", ratio, height,
                 rc == 0 ? how : "FAILED", eps);
     results.push(Json::object()
                      .set("ratio", Json::number(ratio))
                      .set("height_m", Json::number(height))
                      .set("exit_code", Json::integer(rc))
-                     .set("max_plastic_strain", Json::number(eps))
+                     .set("max_plastic_strain_away_from_ends", Json::number(eps))
                      .set("folder", Json::string(folder.string())));
     if (rc != 0) {
       write_results("stopped at rho g H / sigma_f = " + std::string(tag + 6) + " (exit " + std::to_string(rc) + ")");

@@ -390,6 +390,8 @@ IceTotals IceSolver::totals() const {
   const double G = dp_.shear_modulus, K = dp_.bulk_modulus;
   t.max_principal_stress = -std::numeric_limits<double>::infinity();
   const double x0_min = x0_.empty() ? 0.0 : *std::min_element(x0_.begin(), x0_.end());
+  const double x0_max = x0_.empty() ? 0.0 : *std::max_element(x0_.begin(), x0_.end());
+  const double margin = kChipMarginSpacings * cfg_.dx, length = x0_max - x0_min + cfg_.dx;
   double max_eps_p = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {
     const double centre = 0.5 * (sxx_[i] + syy_[i]), half_diff = 0.5 * (sxx_[i] - syy_[i]);
@@ -403,6 +405,8 @@ IceTotals IceSolver::totals() const {
       max_eps_p = eps_p_[i];
       t.max_plastic_strain_along = x0_[i] - (x0_min - 0.5 * cfg_.dx);
     }
+    if (const double along = x0_[i] - (x0_min - 0.5 * cfg_.dx); along >= margin && along <= length - margin)
+      t.max_plastic_strain_away_from_ends = std::max(t.max_plastic_strain_away_from_ends, eps_p_[i]);
     const double m = mass_[i];
     t.kinetic_energy += 0.5 * m * (vx_[i] * vx_[i] + vy_[i] * vy_[i]);
     const Stress s = stress(i);

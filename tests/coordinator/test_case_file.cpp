@@ -109,7 +109,7 @@ TEST(StopRules, EachRuleEndsTheRunByItsOwnTrigger) {
   auto sweep = c.run;
   sweep.stop_after_crack_s = sweep.stop_after_fracture_s = 0.0;
   sweep.stop_at_plastic_strain = 0.1;
-  EXPECT_EQ(stop_rule_met(sweep, 40.0 * unit, parted), "run.stop_at_plastic_strain when the floe's largest plastic strain reached it");
+  EXPECT_EQ(stop_rule_met(sweep, 40.0 * unit, parted), "run.stop_at_plastic_strain when the largest plastic strain away from the floe's ends reached it");
   EXPECT_EQ(stop_rule_met(sweep, 40.0 * unit, BreakupSoFar{NAN, NAN, 0.09}), "");
   EXPECT_THROW(load_case_text("run: {t_end: 1, stop_after_crack: -1}\n" + kFluid, "bad.yaml"), floe::config::CaseError);
 }

@@ -141,13 +141,17 @@ TEST(Sweep, EndsEachRunAtTheYieldKeepsItsResultsAndContinues) {
   EXPECT_NE(text.find("minimum breaking height: rho g H_min / sigma_f = 0.0100"), std::string::npos) << text;
   const std::string summary = slurp(first / "summary.json");
   EXPECT_NE(summary.find("\"ended\": \"run.stop_at_plastic_strain"), std::string::npos) << summary;
+  // The stop reads the strain away from the floe's ends, where the settling yield is.
+  const auto away = summary.find("\"max_plastic_strain_away_from_ends\": ");
+  ASSERT_NE(away, std::string::npos) << summary;
+  EXPECT_GE(std::stod(summary.substr(away + 37)), 0.03);
   const auto at = summary.find("\"t_end_s\": ");
   ASSERT_NE(at, std::string::npos);
   EXPECT_LT(std::stod(summary.substr(at + 11)), 0.2);  // ended at the yield, before t_end
 
   ASSERT_EQ(run(sweep, log), 0) << slurp(log);
   text = slurp(log);
-  EXPECT_NE(text.find("0.0100 (H = 0.0040775 m): completed, max plastic strain"), std::string::npos) << text;
+  EXPECT_NE(text.find("0.0100 (H = 0.0040775 m): completed, max plastic strain away from the ends"), std::string::npos) << text;
   EXPECT_NE(text.find("0.0200 (H = 0.0081549 m): completed earlier"), std::string::npos) << text;
 
   // A height past the wave's breaking limit stops the sweep with a clear error and the results

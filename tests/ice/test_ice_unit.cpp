@@ -362,6 +362,27 @@ TEST(IceUnit, TotalsReportTheLargestPrincipalStressAndWhere) {
   EXPECT_EQ(s.totals().max_principal_stress_x, s.x()[3]);
 }
 
+// The sweep's breaking test reads the largest plastic strain farther than 4 dx from the floe's
+// ends: a crushed corner is a chip. On a 20-column block of dx = 0.01 m the columns whose centres
+// lie 0.045-0.155 m from the up-wave edge count, columns 0-3 and 16-19 do not.
+TEST(IceUnit, TotalsReportThePlasticStrainAwayFromTheEnds) {
+  IceSolver s(small_block(0.2, 0.05));  // particle k = row * 20 + column
+  EXPECT_EQ(s.totals().max_plastic_strain_away_from_ends, 0.0);
+  s.set_plastic_strain(11, 0.3);
+  s.set_plastic_strain(20, 0.9);   // row 1, column 0
+  s.set_plastic_strain(39, 0.95);  // row 1, column 19
+  s.set_plastic_strain(23, 0.7);   // column 3, centre 0.035 m in
+  s.set_plastic_strain(36, 0.8);   // column 16, centre 0.165 m in
+  IceTotals t = s.totals();
+  EXPECT_EQ(t.max_plastic_strain_away_from_ends, 0.3);
+  EXPECT_NEAR(t.max_plastic_strain_along, s.x()[39], 1e-15);  // the floe-wide largest is the chip
+  EXPECT_EQ(s.max_plastic_strain(), 0.95);
+  s.set_plastic_strain(24, 0.4);  // column 4, centre 0.045 m in
+  EXPECT_EQ(s.totals().max_plastic_strain_away_from_ends, 0.4);
+  s.set_plastic_strain(35, 0.5);  // column 15, centre 0.155 m in
+  EXPECT_EQ(s.totals().max_plastic_strain_away_from_ends, 0.5);
+}
+
 // --- conservation ----------------------------------------------------------------------------
 // No external force, no gravity, no clamps: linear momentum is conserved to round-off (the pair
 // terms are antisymmetric) and angular momentum to the small error of SPH's non-symmetric

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "floe/ice/crack_sites.hpp"
 #include "floe/v1/floe.pb.h"
 
 namespace floe::coordinator {
@@ -24,7 +25,7 @@ struct CrackRecord {
 // Sites nearer than this are one crack: a band of plastic strain widens by about a kernel
 // support (2.6 dx for the ice) as it grows, and its centre moves with it. It is also the edge
 // margin: a face crushed within it of the floe's ends cuts off a chip, not a piece.
-inline double crack_merge_distance(double dx_m) { return 4.0 * dx_m; }
+inline double crack_merge_distance(double dx_m) { return floe::ice::kChipMarginSpacings * dx_m; }
 
 class CrackTracker {
  public:

@@ -10,7 +10,7 @@ namespace floe::coordinator {
 struct BreakupSoFar {
   double first_fracture_t_s;     // first piece boundary (separation, Eq. 40); NaN: none yet
   double first_through_crack_t_s;  // first crack through the thickness (eps_p >= 0.1); NaN: none
-  double max_plastic_strain;
+  double max_plastic_strain;     // away from the floe's ends (a chip does not count)
 };
 
 // What ended the run at t_s ("run.stop_after_fracture after the first fracture", ...), or an

@@ -11,6 +11,10 @@ namespace floe::ice {
 
 inline constexpr double kBreakingPlasticStrain = 0.1;  // Section 5.1.2
 
+// A face crushed within this many particle spacings of the floe's ends cuts off a chip, not a
+// piece: the breakup diagnostics and the sweep's breaking test look only farther in.
+inline constexpr double kChipMarginSpacings = 4.0;
+
 struct CrackSite {
   // Strain-weighted centre of its cracked particles, measured from the floe's up-wave edge in
   // the floe as it lay at t = 0 [m].

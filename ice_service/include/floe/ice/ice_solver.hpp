@@ -65,6 +65,9 @@ struct IceTotals {
   // Where the accumulated plastic strain is largest, along the floe as it lay at the start: the
   // paper's breaking point once it passes 0.1 (Section 5.1.2). NaN while no particle yielded.
   double max_plastic_strain_along = std::numeric_limits<double>::quiet_NaN();
+  // The largest accumulated plastic strain farther than kChipMarginSpacings from the floe's ends
+  // as it lay at the start: the sweep's breaking test (Fig. 13), which a chip must not pass.
+  double max_plastic_strain_away_from_ends = 0.0;
 };
 
 class IceSolver {
