@@ -540,9 +540,13 @@ void Run::write_summary(const std::string& status, const std::string& error) {
   j.set("max_plastic_strain_away_from_ends", Json::number(peers_.ice ? max_plastic_strain_away_from_ends() : 0.0));
   // The paper measures the fracture length to the breaking point, where the accumulated plastic
   // strain is large (past 0.1, Section 5.1.2); a crack there may not have separated the pieces.
-  const double breaking =
-      peers_.ice && state_.ice.max_plastic_strain() >= 0.1
-          ? scalar(state_.ice.diagnostics(), "max_plastic_strain_along_m", NAN) : NAN;
+  // A chip crushed at an end is not it; an ice service without the diagnostic away from the
+  // ends is read by its floe-wide largest strain.
+  double breaking = NAN;
+  if (peers_.ice && max_plastic_strain_away_from_ends() >= floe::ice::kBreakingPlasticStrain) {
+    const auto& d = state_.ice.diagnostics();
+    breaking = scalar(d, "max_plastic_strain_away_from_ends_along_m", scalar(d, "max_plastic_strain_along_m", NAN));
+  }
   j.set("breaking_point_along_m", Json::number(breaking));
   j.set("breaking_point_over_D",
         case_.run.depth_m > 0 ? Json::number(breaking / case_.run.depth_m) : Json::number(NAN));

@@ -156,6 +156,7 @@ class IceAdapter final : public service_kit::SolverAdapter {
     add(*r, "max_principal_stress_along_m", t.max_principal_stress_along);
     add(*r, "max_plastic_strain_along_m", t.max_plastic_strain_along);
     add(*r, "max_plastic_strain_away_from_ends", t.max_plastic_strain_away_from_ends);
+    add(*r, "max_plastic_strain_away_from_ends_along_m", t.max_plastic_strain_away_from_ends_along);
     r->clear_cracks();
     const auto sites = solver_.crack_sites();
     for (const auto& c : sites) {

@@ -405,8 +405,11 @@ IceTotals IceSolver::totals() const {
       max_eps_p = eps_p_[i];
       t.max_plastic_strain_along = x0_[i] - (x0_min - 0.5 * cfg_.dx);
     }
-    if (const double along = x0_[i] - (x0_min - 0.5 * cfg_.dx); along >= margin && along <= length - margin)
-      t.max_plastic_strain_away_from_ends = std::max(t.max_plastic_strain_away_from_ends, eps_p_[i]);
+    if (const double along = x0_[i] - (x0_min - 0.5 * cfg_.dx);
+        along >= margin && along <= length - margin && eps_p_[i] > t.max_plastic_strain_away_from_ends) {
+      t.max_plastic_strain_away_from_ends = eps_p_[i];
+      t.max_plastic_strain_away_from_ends_along = along;
+    }
     const double m = mass_[i];
     t.kinetic_energy += 0.5 * m * (vx_[i] * vx_[i] + vy_[i] * vy_[i]);
     const Stress s = stress(i);

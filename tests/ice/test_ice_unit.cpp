@@ -368,6 +368,7 @@ TEST(IceUnit, TotalsReportTheLargestPrincipalStressAndWhere) {
 TEST(IceUnit, TotalsReportThePlasticStrainAwayFromTheEnds) {
   IceSolver s(small_block(0.2, 0.05));  // particle k = row * 20 + column
   EXPECT_EQ(s.totals().max_plastic_strain_away_from_ends, 0.0);
+  EXPECT_TRUE(std::isnan(s.totals().max_plastic_strain_away_from_ends_along));
   s.set_plastic_strain(11, 0.3);
   s.set_plastic_strain(20, 0.9);   // row 1, column 0
   s.set_plastic_strain(39, 0.95);  // row 1, column 19
@@ -375,12 +376,14 @@ TEST(IceUnit, TotalsReportThePlasticStrainAwayFromTheEnds) {
   s.set_plastic_strain(36, 0.8);   // column 16, centre 0.165 m in
   IceTotals t = s.totals();
   EXPECT_EQ(t.max_plastic_strain_away_from_ends, 0.3);
+  EXPECT_NEAR(t.max_plastic_strain_away_from_ends_along, 0.115, 1e-12);
   EXPECT_NEAR(t.max_plastic_strain_along, s.x()[39], 1e-15);  // the floe-wide largest is the chip
   EXPECT_EQ(s.max_plastic_strain(), 0.95);
   s.set_plastic_strain(24, 0.4);  // column 4, centre 0.045 m in
   EXPECT_EQ(s.totals().max_plastic_strain_away_from_ends, 0.4);
   s.set_plastic_strain(35, 0.5);  // column 15, centre 0.155 m in
   EXPECT_EQ(s.totals().max_plastic_strain_away_from_ends, 0.5);
+  EXPECT_NEAR(s.totals().max_plastic_strain_away_from_ends_along, 0.155, 1e-12);
 }
 
 // --- conservation ----------------------------------------------------------------------------
