@@ -148,14 +148,18 @@ int sweep_command(const std::vector<std::string>& args) {
     }
     const bool same_case = before.empty() ? case_hash(slurp_file(folder / "case.yaml")) == hash
                                           : before.find("\"case_hash\": \"" + hash + "\"") != std::string::npos;
+    // A run judged before the test away from the floe's ends may have stopped at a chip.
+    const bool judged_away_from_ends = before.find("\"max_plastic_strain_away_from_ends\": ") != std::string::npos;
     int rc = 0;
     const char* how = "completed";
-    if (same_case && status == "completed") {
+    if (same_case && status == "completed" && judged_away_from_ends) {
       how = "completed earlier";
     } else {
-      // A run killed outright has no summary, but may have a checkpoint.
-      if (same_case && (status == "interrupted" || status == "stopped" ||
-                        (status.empty() && fs::exists(folder / "checkpoint" / "latest")))) {
+      if (same_case && status == "completed") {
+        how = "run again (its summary predates the test away from the floe's ends), completed";
+      } else if (same_case && (status == "interrupted" || status == "stopped" ||
+                               (status.empty() && fs::exists(folder / "checkpoint" / "latest")))) {
+        // A run killed outright has no summary, but may have a checkpoint.
         o.case_file.clear();
         o.overrides.clear();  // the folder's case.yaml has them
         o.resume_dir = folder;
@@ -166,17 +170,16 @@ int sweep_command(const std::vector<std::string>& args) {
       o.plots = false;
       rc = run_case(o);
     }
-    // Chips at the floe's ends do not break it; a summary of an older version has only the
-    // floe-wide value.
+    // Chips at the floe's ends do not break it.
     const std::string summary = slurp_file(folder / "summary.json");
-    double eps = summary_number(summary, "max_plastic_strain_away_from_ends");
-    if (std::isnan(eps)) eps = summary_number(summary, "max_plastic_strain");
+    const double eps = summary_number(summary, "max_plastic_strain_away_from_ends");
     std::printf("  rho g H / sigma_f = %.4f (H = %.5g m): %s, max plastic strain away from the ends %.4g\n", ratio, height,
                 rc == 0 ? how : "FAILED", eps);
     results.push(Json::object()
                      .set("ratio", Json::number(ratio))
                      .set("height_m", Json::number(height))
                      .set("exit_code", Json::integer(rc))
+                     .set("max_plastic_strain", Json::number(summary_number(summary, "max_plastic_strain")))
                      .set("max_plastic_strain_away_from_ends", Json::number(eps))
                      .set("folder", Json::string(folder.string())));
     if (rc != 0) {

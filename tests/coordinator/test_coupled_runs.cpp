@@ -154,10 +154,18 @@ TEST(Sweep, EndsEachRunAtTheYieldKeepsItsResultsAndContinues) {
   EXPECT_NE(text.find("0.0100 (H = 0.0040775 m): completed, max plastic strain away from the ends"), std::string::npos) << text;
   EXPECT_NE(text.find("0.0200 (H = 0.0081549 m): completed earlier"), std::string::npos) << text;
 
-  // A height past the wave's breaking limit stops the sweep with a clear error and the results
-  // so far, instead of aborting.
+  // A summary without the strain away from the floe's ends was judged by the floe-wide strain,
+  // which a chip can pass: that height is run again. A height past the wave's breaking limit
+  // stops the sweep with a clear error and the results so far, instead of aborting.
+  std::string old = slurp(first / "summary.json");
+  const auto key = old.find("  \"max_plastic_strain_away_from_ends\": ");
+  ASSERT_NE(key, std::string::npos) << old;
+  old.erase(key, old.find('\n', key) + 1 - key);
+  std::ofstream(first / "summary.json") << old;
   ASSERT_EQ(run(sweep + " --to 0.5 --step 0.49", log), 2) << slurp(log);
   text = slurp(log);
+  EXPECT_NE(text.find("0.0100 (H = 0.0040775 m): run again (its summary predates the test away from the floe's ends)"),
+            std::string::npos) << text;
   EXPECT_NE(text.find("fluid.wavemaker.height: H/D = 1.01937 exceeds the breaking limit 0.78"), std::string::npos) << text;
   json = slurp(out / "sweep.json");
   EXPECT_NE(json.find("\"status\": \"stopped at rho g H / sigma_f = 0.50000: "), std::string::npos) << json;

@@ -48,7 +48,9 @@ struct RunSettings {
   double stop_after_fracture_s = 0.0;  // end the run this long after the first fracture (0: off)
   // ... after the first crack through the thickness by the strain indicator (0: off)
   double stop_after_crack_s = 0.0;
-  double stop_at_plastic_strain = 0.0;  // end it once the floe's largest eps_p reaches this (0: off)
+  // End it once the largest eps_p farther than the chip margin from the floe's ends reaches this
+  // (0: off; floe::ice::kChipMarginSpacings).
+  double stop_at_plastic_strain = 0.0;
   std::uint32_t heartbeat_ms = 500;
   std::uint32_t timeout_ms = 5000;
   std::uint32_t reply_timeout_ms = 600000;  // longest a single step may take

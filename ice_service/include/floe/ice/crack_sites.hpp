@@ -12,7 +12,10 @@ namespace floe::ice {
 inline constexpr double kBreakingPlasticStrain = 0.1;  // Section 5.1.2
 
 // A face crushed within this many particle spacings of the floe's ends cuts off a chip, not a
-// piece: the breakup diagnostics and the sweep's breaking test look only farther in.
+// piece: the breakup diagnostics and the sweep's breaking test look only farther in. The
+// coordinator judges a crack site by its strain-weighted centre, the sweep each particle by its
+// column's, so the two can differ by a column at the margin. Damage from overwash can reach
+// farther in (docs/validation-notes.md, sessions 13-14); that is breakage, and it counts.
 inline constexpr double kChipMarginSpacings = 4.0;
 
 struct CrackSite {

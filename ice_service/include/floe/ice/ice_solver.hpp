@@ -66,8 +66,9 @@ struct IceTotals {
   // paper's breaking point once it passes 0.1 (Section 5.1.2). NaN while no particle yielded.
   double max_plastic_strain_along = std::numeric_limits<double>::quiet_NaN();
   // The largest accumulated plastic strain farther than kChipMarginSpacings from the floe's ends
-  // as it lay at the start, and where it is: the sweep's breaking test (Fig. 13) and the breaking
-  // point, which a chip at an end must not take. NaN while no particle there yielded.
+  // as it lay at the start (judged by each particle's column), and where it is: the sweep's
+  // breaking test (Fig. 13) and the breaking point, which a chip at an end must not take. The
+  // place is NaN while no particle there has yielded.
   double max_plastic_strain_away_from_ends = 0.0;
   double max_plastic_strain_away_from_ends_along = std::numeric_limits<double>::quiet_NaN();
 };
