@@ -232,50 +232,68 @@ def _stress_pa(value, key):
         sys.exit(f"hydroelastic_floe: {key} = {value!r}: expected a stress, 'N MPa', 'N kPa' or pascals")
 
 
-def case_from_yaml(path):
-    """The floe and wave of a regular-wave case file, in SI units. Exits naming the key that is
-    missing, unreadable or not positive."""
-    tool = "hydroelastic_floe"
-    doc = load_case_file(path, tool)
-    D, g = depth_and_gravity(doc, tool, path)
+class CaseReader:
+    """Reads a case file's values in SI units for a wavemaker of type `kind`; every failure exits
+    naming the key that is missing, unreadable or out of range."""
 
-    def get(dotted):
-        node = doc
+    def __init__(self, path, tool, kind):
+        self.path, self.tool, self.kind = path, tool, kind
+        self.doc = load_case_file(path, tool)
+        self.D, self.g = depth_and_gravity(self.doc, tool, path)
+        found = self.get("fluid.wavemaker.type")
+        if found != kind:
+            sys.exit(f"{tool}: {path}: fluid.wavemaker.type is {found!r}; expected {kind}")
+
+    def get(self, dotted):
+        node = self.doc
         for part in dotted.split("."):
             if not isinstance(node, dict) or node.get(part) is None:
-                sys.exit(f"{tool}: {path} lacks {dotted}; expected a regular-wave case")
+                sys.exit(f"{self.tool}: {self.path} lacks {dotted}; expected a {self.kind}-wave case")
             node = node[part]
         return node
 
-    def number(dotted, low=0.0, high=math.inf):
+    def number(self, dotted, low=0.0, high=math.inf):
         try:
-            v = float(get(dotted))
+            v = float(self.get(dotted))
         except (TypeError, ValueError):
-            sys.exit(f"{tool}: {path}: {dotted} = {get(dotted)!r}: expected a number")
+            sys.exit(f"{self.tool}: {self.path}: {dotted} = {self.get(dotted)!r}: expected a number")
         if not (low < v < high):
-            sys.exit(f"{tool}: {path}: {dotted} = {v:g}: expected a value in ({low:g}, {high:g})")
+            sys.exit(f"{self.tool}: {self.path}: {dotted} = {v:g}: expected a value in ({low:g}, {high:g})")
         return v
 
-    def positive(key, v):
+    def positive(self, key, v):
         if not v > 0:
-            sys.exit(f"{tool}: {path}: {key} = {get(key)!r}: expected a positive value")
+            sys.exit(f"{self.tool}: {self.path}: {key} = {self.get(key)!r}: expected a positive value")
         return v
 
-    kind = get("fluid.wavemaker.type")
-    if kind != "regular":
-        sys.exit(f"{tool}: {path}: fluid.wavemaker.type is {kind!r}; expected regular")
-    lengths = {k: positive(key, length_m(get(key), D, key, tool)) for k, key in
-               (("L", "ice.floe.length"), ("th", "ice.floe.thickness"), ("h", "fluid.water.depth"),
-                ("H", "fluid.wavemaker.height"))}
-    stresses = {k: positive(key, _stress_pa(get(key), key)) for k, key in
-                (("E", "ice.material.youngs_modulus"), ("sigma_f", "ice.material.flexural_strength"))}
-    period = positive("fluid.wavemaker.period", time_s(get("fluid.wavemaker.period"), D, g,
-                                                       "fluid.wavemaker.period", tool))
-    name = (doc.get("run") or {}).get("name") or os.path.splitext(os.path.basename(path))[0]
-    return {"name": str(name), "D": D, "g": g, "L": lengths["L"], "th": lengths["th"],
-            "h": lengths["h"], "A": 0.5 * lengths["H"], "E": stresses["E"], "sigma_f": stresses["sigma_f"],
-            "nu": number("ice.material.poisson_ratio", 0.0, 0.5), "rho_i": number("ice.material.density"),
-            "omega": 2.0 * math.pi / period}
+    def length(self, key):
+        return self.positive(key, length_m(self.get(key), self.D, key, self.tool))
+
+    def time(self, key):
+        return self.positive(key, time_s(self.get(key), self.D, self.g, key, self.tool))
+
+    def stress(self, key):
+        return self.positive(key, _stress_pa(self.get(key), key))
+
+    def floe(self):
+        """The floe, its material and the water depth."""
+        name = (self.doc.get("run") or {}).get("name") or os.path.splitext(os.path.basename(self.path))[0]
+        return {"name": str(name), "D": self.D, "g": self.g, "L": self.length("ice.floe.length"),
+                "th": self.length("ice.floe.thickness"), "h": self.length("fluid.water.depth"),
+                "E": self.stress("ice.material.youngs_modulus"),
+                "sigma_f": self.stress("ice.material.flexural_strength"),
+                "nu": self.number("ice.material.poisson_ratio", 0.0, 0.5),
+                "rho_i": self.number("ice.material.density")}
+
+
+def case_from_yaml(path):
+    """The floe and wave of a regular-wave case file, in SI units. Exits naming the key that is
+    missing, unreadable or not positive."""
+    r = CaseReader(path, "hydroelastic_floe", "regular")
+    case = r.floe()
+    case["A"] = 0.5 * r.length("fluid.wavemaker.height")
+    case["omega"] = 2.0 * math.pi / r.time("fluid.wavemaker.period")
+    return case
 
 
 def main(argv=None):

@@ -592,6 +592,40 @@ def min_height_lines(cases_dir):
     return lines
 
 
+def focused_linear_lines(cases_dir):
+    """Fig. 22 by linear hydroelastic theory: each group of cases/paper/ breaks the floe where and
+    when a piece first reaches the strength, and each part goes on as a free plate of its own
+    (tools/focused_group_envelope.py)."""
+    import focused_group_envelope as fge
+    rows = []
+    for name, af in FOCUSED:
+        path = os.path.join(cases_dir, name + ".yaml")
+        if not os.path.exists(path):
+            continue
+        case = fge.case_from_yaml(path)
+        out = fge.estimate(case, samples=201, modes=20)
+        cells = []
+        for key in ("particles", "surface"):
+            c = out["cascade"][key]
+            breaks = ", ".join(f"{x:.2f} ({t:+.1f})" for t, x in c["breaks"]) or "-"
+            cells += [str(c["pieces"]), breaks]
+        rows.append(f"| {af} | {out['focus_along_over_D']:.3f} | {out['peak_over_sigma_f']:.2f} | "
+                    f"{out['peak_along_over_D']:.2f} ({out['peak_tau_nd']:+.1f}) | " + " | ".join(cells) + " |")
+    if not rows:
+        return []
+    return ["", "## Focused wave groups by linear theory (Fig. 22)", "",
+            "The intact floe as a free thin elastic plate under the case's 29 linear components "
+            "(tools/focused_group_envelope.py). It breaks where and when a piece first reaches the strength; each "
+            "part then goes on as a free plate of its own in the same incident group (the neighbours' scattering "
+            "left out). The particle reading (A.9, the case files' default) needs about sigma_f / (1 - dx / th) = "
+            "1.33 sigma_f at the surface at D/80; the surface reading sigma_f. Places from the floe's up-wave edge "
+            "in D, times t - t_f in sqrt(D/g). Computed from cases/paper/ (focus at the floe's middle; the "
+            "reduced profile's runs have it at 2 D) when this report is written.", "",
+            "| A_f / D | focus at x / D | intact floe's peak tension / sigma_f | at x / D (t - t_f) "
+            "| pieces, particle reading | breaks at x / D (t - t_f) | pieces, surface reading | breaks at x / D (t - t_f) |",
+            "|---|---|---|---|---|---|---|---|"] + rows
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("runs", nargs="*", help="folders of run output folders")
@@ -676,6 +710,7 @@ def main():
             lines.append(f"| {af} | missing | | | | | {status} |")
             continue
         lines.append(f"| {af} | {pieces_text(s)} | {focused_cells(s, d.get('focus_along_over_D'))} | {status} |")
+    lines += focused_linear_lines(a.cases)
     shown = [d for d in best.values() if d]
     if shown:
         lines += ["", "## Runs", "", "| run | folder | machine | digested |", "|---|---|---|---|"]

@@ -117,6 +117,23 @@ class ValidationReport(SyntheticRuns):
         _, stress, _, i = hydroelastic_floe.bending_envelope(case)
         self.assertAlmostEqual(stress[i] / case["sigma_f"], 1.0, delta=2e-3)  # H_min / D to 4 digits
 
+    def test_linear_theory_gives_fig_22s_trend_for_the_focused_groups(self):
+        # The paper (Fig. 22): the pieces grow in number with A_f. The intact floe's peak tension
+        # grows as A_f (linear), and the first break lies within 0.5 D of the focus at the middle.
+        section = self.text.split("## Focused wave groups by linear theory (Fig. 22)")[1].split("\n## ")[0]
+        rows = [[c.strip() for c in line.strip("|").split("|")] for line in section.splitlines()
+                if line.startswith("| 0.")]
+        self.assertEqual([r[0] for r in rows], ["0.05", "0.075", "0.1"], section)
+        peaks = [float(r[2]) for r in rows]
+        self.assertAlmostEqual(peaks[2] / peaks[0], 2.0, delta=0.01)
+        for column in (4, 6):  # pieces by the particle and the surface readings
+            pieces = [int(r[column]) for r in rows]
+            self.assertTrue(all(a <= b for a, b in zip(pieces, pieces[1:])), pieces)
+            self.assertLess(pieces[0], pieces[2], pieces)
+        for r in rows:
+            first = float(r[5].split(" ")[0])
+            self.assertLess(abs(first - float(r[1])), 0.5, r)
+
     def test_frozen_force_pairs_beside_the_papers(self):
         os.makedirs(os.path.join(self.runs, "case_a_no_treatment"))
         with open(os.path.join(self.runs, "case_a_no_treatment", "summary.json"), "w") as f:
