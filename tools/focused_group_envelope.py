@@ -5,15 +5,17 @@ The group of a focused case (N equal components a_n = A_f / N, frequencies evenl
 [f_min, f_max], phased to focus at (x_f, t_f), as fluid_service/src/focused_wave.cpp makes it)
 meets the case's floe as a free thin elastic plate (tools/hydroelastic_floe.py). Each component
 is solved on its own, with the waves the floe reflects and radiates, and the curvatures are
-summed in time. It prints the largest surface tension over the group's passage at each place
-along the floe, where and when it peaks, and the stretches of the floe where it reaches the
-strength: sigma_f at the surface, and the paper's reading at the particles (A.9), under which
-the outer particle row, dx / 2 inside the surface, must reach sigma_f (about sigma_f / (1 -
-dx / th) at the surface; docs/ice-model.md).
+summed in time. It prints where and when the intact floe's surface tension over the group's
+passage peaks, and the stretches of the floe where it reaches the strength (--json adds the
+whole envelope): sigma_f at the surface, and the paper's reading at the particles (A.9), under
+which the outer particle row, dx / 2 inside the surface, must reach sigma_f (about sigma_f /
+(1 - dx / th) at the surface; docs/ice-model.md).
 
-Linear and for the intact floe: once a crack opens, the pieces answer as shorter plates. So it
-predicts the first break and how many separate places reach the strength, not the final piece
-count of Fig. 22.
+A piece count, under stated assumptions: the floe breaks where and when a piece first reaches
+the strength, and each part goes on as a free plate of its own in the same incident group. The
+neighbours' scattering is left out, and each new piece takes its steady (frequency-domain)
+answer at once, with no transient. A break closer than 4 dx to a piece's end would cut off a
+chip (floe::ice::kChipMarginSpacings) and is not looked for.
 
     tools/focused_group_envelope.py cases/paper/focused_a010.yaml [--focus-along 2] [--json]
 
@@ -46,11 +48,20 @@ def case_from_yaml(path):
     f_min, f_max = r.number(w + "f_min"), r.number(w + "f_max")
     if f_max < f_min:
         sys.exit(f"{TOOL}: {path}: {w}f_max = {f_max:g} below f_min = {f_min:g}: expected f_min <= f_max")
-    at = (r.doc.get("ice") or {}).get("material", {}).get("flexural_strength_at", "particles")
+    at = ((r.doc.get("ice") or {}).get("material") or {}).get("flexural_strength_at", "particles")
+    if at not in ("particles", "surface"):
+        sys.exit(f"{TOOL}: {path}: ice.material.flexural_strength_at = {at!r}: expected particles or surface")
+    # The ice's own spacing where the case gives one, as the ice service builds the floe.
+    dx = r.length("ice.dx") if (r.doc.get("ice") or {}).get("dx") is not None else r.length("fluid.dx")
     case.update({"A_f": r.length(w + "amplitude"), "components": int(components), "f_min": f_min,
                  "f_max": f_max, "focus_along": r.length(w + "x_focus") - r.length("ice.floe.left_edge"),
-                 "dx": r.length("fluid.dx"), "strength_at": at})
+                 "dx": dx, "rows": max(1, math.floor(case["th"] / dx + 0.5)), "strength_at": at})
     return case
+
+
+def piece_case(case, start, length):
+    """The part [start, start + length] of the floe [m from its up-wave edge] as a floe of its own."""
+    return dict(case, L=length, focus_along=case["focus_along"] - start)
 
 
 def frequencies(case):
@@ -107,17 +118,19 @@ class GroupResponse:
         return best, when, top
 
 
-def first_exceedance(case, start, length, threshold, tau_from, tau_to, samples=201, modes=40):
+def first_exceedance(case, start, length, threshold, tau_from, tau_to, margin, samples=201, modes=40):
     """When and where the piece [start, start + length] of the floe (from its up-wave edge [m])
-    first reaches `threshold` [Pa] of surface tension for tau in [tau_from, tau_to] [s]:
-    (tau, x along the whole floe) or None."""
-    piece = dict(case, L=length, focus_along=case["focus_along"] - start)
-    resp = GroupResponse(piece, samples, modes)
+    first reaches `threshold` [Pa] of surface tension farther than `margin` [m] from its ends,
+    for tau in [tau_from, tau_to] [s]: (tau, x along the whole floe) or None."""
+    resp = GroupResponse(piece_case(case, start, length), samples, modes)
     scale = resp.EI * 6.0 / case["th"] ** 2
+    inner = (resp.x >= margin) & (resp.x <= length - margin)
+    if not inner.any():
+        return None
     dt = 2.0 * np.pi / resp.omega.max() / 40
     taus = np.arange(tau_from, tau_to + 0.5 * dt, dt)
     for chunk in np.array_split(taus, max(1, len(taus) // 200)):
-        stress = scale * np.abs(resp.curvature(chunk))
+        stress = scale * np.abs(resp.curvature(chunk)) * inner
         hit = np.nonzero(stress.max(axis=1) >= threshold)[0]
         if len(hit):
             j = hit[0]
@@ -128,25 +141,26 @@ def first_exceedance(case, start, length, threshold, tau_from, tau_to, samples=2
 def cascade(case, threshold, window_s, min_piece_m, most=24, modes=40):
     """Breaks the floe where and when a piece first reaches the threshold, then treats each part
     as a free plate of its own in the same incident group (its neighbours' scattering left out)
-    from that time on, until no piece reaches it. Returns the breaks [(tau [s], x [m])], in time."""
+    from that time on, until no piece reaches it. Returns the breaks [(tau [s], x [m])], in time;
+    raises RuntimeError past `most` breaks."""
     pieces = [(0.0, case["L"], -window_s)]  # start, length, the time it came to be
     breaks = []
     cache = {}
-    while len(breaks) < most:
+    while True:
         best = None
         for start, length, born in pieces:
             key = (start, length, born)
             if key not in cache:
-                cache[key] = first_exceedance(case, start, length, threshold, born, window_s, modes=modes) \
-                    if length >= 2.0 * min_piece_m else None
+                cache[key] = first_exceedance(case, start, length, threshold, born, window_s, min_piece_m,
+                                              modes=modes)
             hit = cache[key]
             if hit and (best is None or hit[0] < best[0][0]):
                 best = (hit, key)
         if best is None:
             break
+        if len(breaks) == most:
+            raise RuntimeError(f"the cascade passed {most} breaks: a strength or an amplitude far from the paper's?")
         (tau, x), (start, length, born) = best
-        # A break within min_piece_m of a piece's end cuts off a chip: end there, not at the edge.
-        x = min(max(x, start + min_piece_m), start + length - min_piece_m)
         breaks.append((tau, x))
         pieces.remove((start, length, born))
         pieces += [(start, x - start, tau), (x, start + length - x, tau)]
@@ -174,7 +188,8 @@ def estimate(case, window_nd=20.0, samples=401, modes=40, cascades=True):
     stress, when, top = resp.tension_envelope(window_nd * unit)
     i = int(np.argmax(stress))
     sigma_f = case["sigma_f"]
-    particles = sigma_f / (1.0 - case["dx"] / case["th"])
+    # The outer particle row's centre lies half a spacing inside the built floe's surface.
+    particles = sigma_f / (1.0 - 1.0 / case["rows"]) if case["rows"] > 1 else math.inf
     thresholds = {"surface": sigma_f, "particles": particles}
 
     def in_d(z):

@@ -597,13 +597,14 @@ def focused_linear_lines(cases_dir):
     when a piece first reaches the strength, and each part goes on as a free plate of its own
     (tools/focused_group_envelope.py)."""
     import focused_group_envelope as fge
-    rows = []
+    rows, readings = [], set()
     for name, af in FOCUSED:
         path = os.path.join(cases_dir, name + ".yaml")
         if not os.path.exists(path):
             continue
         case = fge.case_from_yaml(path)
         out = fge.estimate(case, samples=201, modes=20)
+        readings.add(f"{out['particle_reading_over_sigma_f']:.2f}")
         cells = []
         for key in ("particles", "surface"):
             c = out["cascade"][key]
@@ -616,9 +617,10 @@ def focused_linear_lines(cases_dir):
     return ["", "## Focused wave groups by linear theory (Fig. 22)", "",
             "The intact floe as a free thin elastic plate under the case's 29 linear components "
             "(tools/focused_group_envelope.py). It breaks where and when a piece first reaches the strength; each "
-            "part then goes on as a free plate of its own in the same incident group (the neighbours' scattering "
-            "left out). The particle reading (A.9, the case files' default) needs about sigma_f / (1 - dx / th) = "
-            "1.33 sigma_f at the surface at D/80; the surface reading sigma_f. Places from the floe's up-wave edge "
+            "part then goes on as a free plate of its own in the same incident group, with its steady answer from "
+            "the break on (the neighbours' scattering and the transient left out). The particle reading (A.9, the "
+            "case files' default) needs about sigma_f / (1 - dx / th) = " + " or ".join(sorted(readings)) +
+            " sigma_f at the surface; the surface reading sigma_f. Places from the floe's up-wave edge "
             "in D, times t - t_f in sqrt(D/g). Computed from cases/paper/ (focus at the floe's middle; the "
             "reduced profile's runs have it at 2 D) when this report is written.", "",
             "| A_f / D | focus at x / D | intact floe's peak tension / sigma_f | at x / D (t - t_f) "

@@ -30,6 +30,7 @@ class FocusedGroupEnvelope(unittest.TestCase):
         D = case["D"]
         self.assertAlmostEqual(case["A_f"], 0.1 * D)
         self.assertEqual(case["components"], 29)
+        self.assertEqual(case["rows"], 4)  # 0.05 D of D/80 particles
         self.assertAlmostEqual(case["focus_along"], (25.0 - 23.125) * D)  # the floe's middle
         self.assertAlmostEqual(case["dx"], 0.0125 * D)
         f = fge.frequencies(case)
@@ -51,6 +52,20 @@ class FocusedGroupEnvelope(unittest.TestCase):
         # At the focus and t_f every component is at its crest: the curvature is -sum a k^2.
         j = int(np.argmin(abs(r.x - case["focus_along"])))
         self.assertAlmostEqual(r.curvature([0.0])[0][j] / -(a * (r.k**2).sum()), 1.0, places=2)
+
+    def test_a_part_of_the_floe_sees_the_group_where_it_lies(self):
+        # The part [1 D, 3 D] of a soft, light floe follows the surface there: x along the part
+        # is x - 1 D along the floe.
+        case = focused(E=100.0, rho_i=1.0)
+        D = case["D"]
+        r = fge.GroupResponse(fge.piece_case(case, 1.0 * D, 2.0 * D), samples=101, modes=20)
+        a = case["A_f"] / case["components"]
+        inner = (r.x > 0.2 * D) & (r.x < 1.8 * D)
+        for tau in (0.0, 0.9):
+            exact = (-a * r.k**2 * np.cos(r.k * (r.x[:, None] + 1.0 * D - case["focus_along"])
+                                          - r.omega * tau)).sum(axis=1)
+            got = r.curvature([tau])[0]
+            self.assertLess(np.abs(got - exact)[inner].max(), 0.01 * np.abs(exact).max(), tau)
 
     def test_one_component_is_the_regular_wave_plate(self):
         case = focused(components=1)
@@ -85,6 +100,7 @@ class FocusedGroupEnvelope(unittest.TestCase):
         self.assertIn("fluid.wavemaker.type is 'regular'; expected focused", out.stderr)
         out = subprocess.run(["/usr/bin/python3", script, os.path.join(CASES, "focused_a005.yaml"), "--window", "0"],
                              capture_output=True, text=True)
+        self.assertNotEqual(out.returncode, 0)
         self.assertIn("--window 0: expected a positive time", out.stderr)
 
 
