@@ -35,6 +35,7 @@ import hydroelastic_floe  # noqa: E402
 from second_harmonic_envelope import wavenumber  # noqa: E402
 
 TOOL = "focused_group_envelope"
+CHIP_MARGIN_SPACINGS = 4.0  # floe::ice::kChipMarginSpacings
 
 
 def case_from_yaml(path):
@@ -90,27 +91,31 @@ class GroupResponse:
             # Per metre of incident elevation e^{i k x - i w t}; the component's elevation at the
             # edge is a cos(-k focus_along - w tau).
             rows.append(a * np.exp(-1j * k * case["focus_along"]) * sol["deflection"](self.x, 2) / 1j)
-            self.EI = sol["EI"]
         self.curvature_amplitudes = np.array(rows)  # components x samples
+        self.stress_per_curvature = sol["EI"] * 6.0 / case["th"] ** 2  # E' th / 2
 
     def curvature(self, tau):
         """w''(x, tau) for each tau [s]: times x samples."""
         phase = np.exp(-1j * np.outer(np.atleast_1d(tau), self.omega))
         return (phase @ self.curvature_amplitudes).real
 
+    def curvature_in_time(self, tau_from, tau_to, steps_per_period=40):
+        """(taus, w'' at them: times x samples) over [tau_from, tau_to] [s], in chunks of about
+        200 times, steps_per_period samples to the shortest component's period."""
+        dt = 2.0 * np.pi / self.omega.max() / steps_per_period
+        taus = np.arange(tau_from, tau_to + 0.5 * dt, dt)
+        for chunk in np.array_split(taus, max(1, len(taus) // 200)):
+            yield chunk, self.curvature(chunk)
+
     def tension_envelope(self, window_s, steps_per_period=40):
         """The largest surface tension at each x over tau in [-window, window] [Pa], and the
         tau [s] and fibre ('top' when hogging) of each."""
-        dt = 2.0 * np.pi / self.omega.max() / steps_per_period
-        taus = np.arange(-window_s, window_s + 0.5 * dt, dt)
-        scale = self.EI * 6.0 / self.case["th"] ** 2
         best = np.zeros_like(self.x)
         when = np.zeros_like(self.x)
         top = np.zeros(self.x.shape, bool)
-        for chunk in np.array_split(taus, max(1, len(taus) // 200)):
-            kappa = self.curvature(chunk)
+        for chunk, kappa in self.curvature_in_time(-window_s, window_s, steps_per_period):
             i = np.abs(kappa).argmax(axis=0)
-            value = scale * np.abs(kappa[i, np.arange(len(self.x))])
+            value = self.stress_per_curvature * np.abs(kappa[i, np.arange(len(self.x))])
             better = value > best
             best[better] = value[better]
             when[better] = chunk[i][better]
@@ -123,14 +128,11 @@ def first_exceedance(case, start, length, threshold, tau_from, tau_to, margin, s
     first reaches `threshold` [Pa] of surface tension farther than `margin` [m] from its ends,
     for tau in [tau_from, tau_to] [s]: (tau, x along the whole floe) or None."""
     resp = GroupResponse(piece_case(case, start, length), samples, modes)
-    scale = resp.EI * 6.0 / case["th"] ** 2
     inner = (resp.x >= margin) & (resp.x <= length - margin)
     if not inner.any():
         return None
-    dt = 2.0 * np.pi / resp.omega.max() / 40
-    taus = np.arange(tau_from, tau_to + 0.5 * dt, dt)
-    for chunk in np.array_split(taus, max(1, len(taus) // 200)):
-        stress = scale * np.abs(resp.curvature(chunk)) * inner
+    for chunk, kappa in resp.curvature_in_time(tau_from, tau_to):
+        stress = resp.stress_per_curvature * np.abs(kappa) * inner
         hit = np.nonzero(stress.max(axis=1) >= threshold)[0]
         if len(hit):
             j = hit[0]
@@ -181,7 +183,7 @@ def zones(x, stress, threshold):
     return out
 
 
-def estimate(case, window_nd=20.0, samples=401, modes=40, cascades=True):
+def estimate(case, window_nd=20.0, samples=401, modes=40):
     D = case["D"]
     unit = math.sqrt(D / case["g"])
     resp = GroupResponse(case, samples, modes)
@@ -195,8 +197,8 @@ def estimate(case, window_nd=20.0, samples=401, modes=40, cascades=True):
     def in_d(z):
         return [[round(b / D, 4), round(e / D, 4), round(p / D, 4)] for b, e, p in z]
 
-    chip = 4.0 * case["dx"]  # floe::ice::kChipMarginSpacings
-    broken = {k: cascade(case, v, window_nd * unit, chip, modes=modes) for k, v in thresholds.items()} if cascades else {}
+    chip = CHIP_MARGIN_SPACINGS * case["dx"]
+    broken = {k: cascade(case, v, window_nd * unit, chip, modes=modes) for k, v in thresholds.items()}
 
     def pieces(breaks):
         xs = sorted(x for _, x in breaks)

@@ -392,21 +392,22 @@ IceTotals IceSolver::totals() const {
   const double x0_min = x0_.empty() ? 0.0 : *std::min_element(x0_.begin(), x0_.end());
   const double x0_max = x0_.empty() ? 0.0 : *std::max_element(x0_.begin(), x0_.end());
   const double margin = kChipMarginSpacings * cfg_.dx, length = x0_max - x0_min + cfg_.dx;
+  const double edge = x0_min - 0.5 * cfg_.dx;  // the up-wave edge as the floe lay at the start
   double max_eps_p = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {
+    const double along = x0_[i] - edge;
     const double centre = 0.5 * (sxx_[i] + syy_[i]), half_diff = 0.5 * (sxx_[i] - syy_[i]);
     const double sigma1 = centre + std::sqrt(half_diff * half_diff + sxy_[i] * sxy_[i]);
     if (sigma1 > t.max_principal_stress) {
       t.max_principal_stress = sigma1;
       t.max_principal_stress_x = x_[i];
-      t.max_principal_stress_along = x0_[i] - (x0_min - 0.5 * cfg_.dx);
+      t.max_principal_stress_along = along;
     }
     if (eps_p_[i] > max_eps_p) {
       max_eps_p = eps_p_[i];
-      t.max_plastic_strain_along = x0_[i] - (x0_min - 0.5 * cfg_.dx);
+      t.max_plastic_strain_along = along;
     }
-    if (const double along = x0_[i] - (x0_min - 0.5 * cfg_.dx);
-        along >= margin && along <= length - margin && eps_p_[i] > t.max_plastic_strain_away_from_ends) {
+    if (along >= margin && along <= length - margin && eps_p_[i] > t.max_plastic_strain_away_from_ends) {
       t.max_plastic_strain_away_from_ends = eps_p_[i];
       t.max_plastic_strain_away_from_ends_along = along;
     }
