@@ -11,11 +11,8 @@ whole envelope): sigma_f at the surface, and the paper's reading at the particle
 which the outer particle row, dx / 2 inside the surface, must reach sigma_f (about sigma_f /
 (1 - dx / th) at the surface; docs/ice-model.md).
 
-A piece count, under stated assumptions: the floe breaks where and when a piece first reaches
-the strength, and each part goes on as a free plate of its own in the same incident group. The
-neighbours' scattering is left out, and each new piece takes its steady (frequency-domain)
-answer at once, with no transient. A break closer than 4 dx to a piece's end would cut off a
-chip (floe::ice::kChipMarginSpacings) and is not looked for.
+A piece count by tools/linear_floe_response.py's cascade: the floe breaks where and when a piece
+first reaches the strength, and each part goes on as a free plate of its own in the same group.
 
     tools/focused_group_envelope.py cases/paper/focused_a010.yaml [--focus-along 2] [--json]
 
@@ -32,10 +29,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import hydroelastic_floe  # noqa: E402
-from second_harmonic_envelope import wavenumber  # noqa: E402
+import linear_floe_response as lfr  # noqa: E402
 
 TOOL = "focused_group_envelope"
-CHIP_MARGIN_SPACINGS = 4.0  # floe::ice::kChipMarginSpacings
 
 
 def case_from_yaml(path):
@@ -49,14 +45,9 @@ def case_from_yaml(path):
     f_min, f_max = r.number(w + "f_min"), r.number(w + "f_max")
     if f_max < f_min:
         sys.exit(f"{TOOL}: {path}: {w}f_max = {f_max:g} below f_min = {f_min:g}: expected f_min <= f_max")
-    at = ((r.doc.get("ice") or {}).get("material") or {}).get("flexural_strength_at", "particles")
-    if at not in ("particles", "surface"):
-        sys.exit(f"{TOOL}: {path}: ice.material.flexural_strength_at = {at!r}: expected particles or surface")
-    # The ice's own spacing where the case gives one, as the ice service builds the floe.
-    dx = r.length("ice.dx") if (r.doc.get("ice") or {}).get("dx") is not None else r.length("fluid.dx")
+    case.update(lfr.particle_rows(r))
     case.update({"A_f": r.length(w + "amplitude"), "components": int(components), "f_min": f_min,
-                 "f_max": f_max, "focus_along": r.length(w + "x_focus") - r.length("ice.floe.left_edge"),
-                 "dx": dx, "rows": max(1, math.floor(case["th"] / dx + 0.5)), "strength_at": at})
+                 "f_max": f_max, "focus_along": r.length(w + "x_focus") - r.length("ice.floe.left_edge")})
     return case
 
 
@@ -73,114 +64,30 @@ def frequencies(case):
     return np.linspace(case["f_min"], case["f_max"], n)
 
 
-class GroupResponse:
-    """The floe's curvature under the group, from each component's plate solution; x from the
-    floe's up-wave edge, tau = t - t_f."""
+def spectrum(case):
+    """The group's components, each of amplitude A_f / N at the focus x_f: at the floe's up-wave
+    edge a e^{-i k x_f}, with tau = t - t_f."""
+    omega = 2.0 * np.pi * frequencies(case)
+    group = lfr.Spectrum(omega, np.full(len(omega), case["A_f"] / case["components"]), case["h"], case["g"])
+    group.amplitude *= np.exp(-1j * group.k * case["focus_along"])
+    return group
+
+
+class GroupResponse(lfr.PlateResponse):
+    """The floe's curvature under the group; x from the floe's up-wave edge, tau = t - t_f."""
 
     def __init__(self, case, samples=401, modes=40):
-        self.case = case
-        self.x = np.linspace(0.0, case["L"], samples)
-        self.omega = 2.0 * np.pi * frequencies(case)
-        g, h = case["g"], case["h"]
-        self.k = np.array([wavenumber(w, h, g) for w in self.omega])
-        a = case["A_f"] / case["components"]
-        rows = []
-        for w, k in zip(self.omega, self.k):
-            sol = hydroelastic_floe.solve(case["L"], h, case["th"], case["E"], case["nu"], case["rho_i"], w,
-                                          modes, g=g)
-            # Per metre of incident elevation e^{i k x - i w t}; the component's elevation at the
-            # edge is a cos(-k focus_along - w tau).
-            rows.append(a * np.exp(-1j * k * case["focus_along"]) * sol["deflection"](self.x, 2) / 1j)
-        self.curvature_amplitudes = np.array(rows)  # components x samples
-        self.stress_per_curvature = sol["EI"] * 6.0 / case["th"] ** 2  # E' th / 2
-
-    def curvature(self, tau):
-        """w''(x, tau) for each tau [s]: times x samples."""
-        phase = np.exp(-1j * np.outer(np.atleast_1d(tau), self.omega))
-        return (phase @ self.curvature_amplitudes).real
-
-    def curvature_in_time(self, tau_from, tau_to, steps_per_period=40):
-        """(taus, w'' at them: times x samples) over [tau_from, tau_to] [s], in chunks of about
-        200 times, steps_per_period samples to the shortest component's period."""
-        dt = 2.0 * np.pi / self.omega.max() / steps_per_period
-        taus = np.arange(tau_from, tau_to + 0.5 * dt, dt)
-        for chunk in np.array_split(taus, max(1, len(taus) // 200)):
-            yield chunk, self.curvature(chunk)
+        super().__init__(case, spectrum(case), samples=samples, modes=modes)
 
     def tension_envelope(self, window_s, steps_per_period=40):
         """The largest surface tension at each x over tau in [-window, window] [Pa], and the
         tau [s] and fibre ('top' when hogging) of each."""
-        best = np.zeros_like(self.x)
-        when = np.zeros_like(self.x)
-        top = np.zeros(self.x.shape, bool)
-        for chunk, kappa in self.curvature_in_time(-window_s, window_s, steps_per_period):
-            i = np.abs(kappa).argmax(axis=0)
-            value = self.stress_per_curvature * np.abs(kappa[i, np.arange(len(self.x))])
-            better = value > best
-            best[better] = value[better]
-            when[better] = chunk[i][better]
-            top[better] = kappa[i, np.arange(len(self.x))][better] < 0.0
-        return best, when, top
-
-
-def first_exceedance(case, start, length, threshold, tau_from, tau_to, margin, samples=201, modes=40):
-    """When and where the piece [start, start + length] of the floe (from its up-wave edge [m])
-    first reaches `threshold` [Pa] of surface tension farther than `margin` [m] from its ends,
-    for tau in [tau_from, tau_to] [s]: (tau, x along the whole floe) or None."""
-    resp = GroupResponse(piece_case(case, start, length), samples, modes)
-    inner = (resp.x >= margin) & (resp.x <= length - margin)
-    if not inner.any():
-        return None
-    for chunk, kappa in resp.curvature_in_time(tau_from, tau_to):
-        stress = resp.stress_per_curvature * np.abs(kappa) * inner
-        hit = np.nonzero(stress.max(axis=1) >= threshold)[0]
-        if len(hit):
-            j = hit[0]
-            return float(chunk[j]), float(start + resp.x[int(np.argmax(stress[j]))])
-    return None
+        return super().tension_envelope(-window_s, window_s, steps_per_period)
 
 
 def cascade(case, threshold, window_s, min_piece_m, most=24, modes=40):
-    """Breaks the floe where and when a piece first reaches the threshold, then treats each part
-    as a free plate of its own in the same incident group (its neighbours' scattering left out)
-    from that time on, until no piece reaches it. Returns the breaks [(tau [s], x [m])], in time;
-    raises RuntimeError past `most` breaks."""
-    pieces = [(0.0, case["L"], -window_s)]  # start, length, the time it came to be
-    breaks = []
-    cache = {}
-    while True:
-        best = None
-        for start, length, born in pieces:
-            key = (start, length, born)
-            if key not in cache:
-                cache[key] = first_exceedance(case, start, length, threshold, born, window_s, min_piece_m,
-                                              modes=modes)
-            hit = cache[key]
-            if hit and (best is None or hit[0] < best[0][0]):
-                best = (hit, key)
-        if best is None:
-            break
-        if len(breaks) == most:
-            raise RuntimeError(f"the cascade passed {most} breaks: a strength or an amplitude far from the paper's?")
-        (tau, x), (start, length, born) = best
-        breaks.append((tau, x))
-        pieces.remove((start, length, born))
-        pieces += [(start, x - start, tau), (x, start + length - x, tau)]
-    return sorted(breaks)
-
-
-def zones(x, stress, threshold):
-    """[(begin, end, peak x)] of the stretches where stress >= threshold [m]."""
-    out, begin = [], None
-    for j, above in enumerate(stress >= threshold):
-        if above and begin is None:
-            begin = j
-        if begin is not None and (not above or j == len(x) - 1):
-            end = j if above else j - 1
-            peak = begin + int(np.argmax(stress[begin:end + 1]))
-            out.append((float(x[begin]), float(x[end]), float(x[peak])))
-            begin = None
-    return out
+    """tools/linear_floe_response.py's cascade under the group, tau in [-window, window]."""
+    return lfr.cascade(case, spectrum(case), threshold, -window_s, window_s, min_piece_m, most, modes)
 
 
 def estimate(case, window_nd=20.0, samples=401, modes=40):
@@ -190,28 +97,25 @@ def estimate(case, window_nd=20.0, samples=401, modes=40):
     stress, when, top = resp.tension_envelope(window_nd * unit)
     i = int(np.argmax(stress))
     sigma_f = case["sigma_f"]
-    # The outer particle row's centre lies half a spacing inside the built floe's surface.
-    particles = sigma_f / (1.0 - 1.0 / case["rows"]) if case["rows"] > 1 else math.inf
+    particles = lfr.particle_threshold(case)
     thresholds = {"surface": sigma_f, "particles": particles}
 
     def in_d(z):
         return [[round(b / D, 4), round(e / D, 4), round(p / D, 4)] for b, e, p in z]
 
-    chip = CHIP_MARGIN_SPACINGS * case["dx"]
+    chip = lfr.CHIP_MARGIN_SPACINGS * case["dx"]
     broken = {k: cascade(case, v, window_nd * unit, chip, modes=modes) for k, v in thresholds.items()}
 
     def pieces(breaks):
-        xs = sorted(x for _, x in breaks)
-        edges = [0.0] + xs + [case["L"]]
-        return {"pieces": len(xs) + 1, "breaks": [[round(t / unit, 3), round(x / D, 4)] for t, x in breaks],
-                "piece_lengths_over_D": [round((b - a) / D, 4) for a, b in zip(edges, edges[1:])]}
+        return {"pieces": len(breaks) + 1, "breaks": [[round(t / unit, 3), round(x / D, 4)] for t, x in breaks],
+                "piece_lengths_over_D": [round(p / D, 4) for p in lfr.piece_lengths(case, breaks)]}
 
     return {"case": case["name"], "A_f_over_D": case["A_f"] / D, "focus_along_over_D": case["focus_along"] / D,
             "cascade": {k: pieces(v) for k, v in broken.items()},
             "peak_along_over_D": float(resp.x[i] / D), "peak_tau_nd": float(when[i] / unit),
             "peak_fibre": "top" if top[i] else "bottom", "peak_over_sigma_f": float(stress[i] / sigma_f),
             "particle_reading_over_sigma_f": particles / sigma_f, "strength_at": case["strength_at"],
-            "zones_over_D": {k: in_d(zones(resp.x, stress, v)) for k, v in thresholds.items()},
+            "zones_over_D": {k: in_d(lfr.zones(resp.x, stress, v)) for k, v in thresholds.items()},
             "envelope": {"x_over_D": (resp.x / D).tolist(), "over_sigma_f": (stress / sigma_f).tolist()}}
 
 

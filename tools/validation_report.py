@@ -314,6 +314,20 @@ def focus_along(runs, name):
     return None if x_focus is None or edge is None else x_focus - edge
 
 
+def crest_at_edge(runs, name):
+    """When Goring's crest of a solitary run reaches its floe's up-wave edge, / sqrt(D/g), from
+    the run's case.yaml (tools/solitary_wave_envelope.py); None for other waves."""
+    wavemaker = ((run_case(runs, name) or {}).get("fluid") or {}).get("wavemaker") or {}
+    if wavemaker.get("type") != "solitary":
+        return None
+    import solitary_wave_envelope as swe
+    try:
+        case = swe.case_from_yaml(os.path.join(runs, name, "case.yaml"))
+    except SystemExit:
+        return None
+    return swe.crest_at_edge_time(case) / math.sqrt(case["D"] / case["g"])
+
+
 def yield_text(digest, experiment):
     """'first yield | peak tension before it | crack' cells."""
     def err(x):
@@ -385,7 +399,8 @@ def digest(runs, name):
             "wall_seconds": wall, "legs": legs, "first_plastic": fp,
             "first_yield": fy["yield"], "peak_tension": fy["peak"],
             "crack": fy["crack"], "incident_wave": incident_wave(runs, name, fp[0] if fp else None),
-            "opening": opening_last(runs, name), "focus_along_over_D": focus_along(runs, name)}
+            "opening": opening_last(runs, name), "focus_along_over_D": focus_along(runs, name),
+            "crest_at_edge_nd": crest_at_edge(runs, name)}
 
 
 def advancement(d):
@@ -628,6 +643,55 @@ def focused_linear_lines(cases_dir):
             "|---|---|---|---|---|---|---|---|"] + rows
 
 
+def solitary_linear_lines(cases_dir, best):
+    """Fig. 19 by linear hydroelastic theory: each solitary case's floe under the wave's linear
+    components breaks where and when a piece first reaches the strength, and each part goes on as
+    a free plate of its own (tools/solitary_wave_envelope.py); beside it the SPH run's first
+    plastic strain and first piece."""
+    import solitary_wave_envelope as swe
+    rows, readings = [], set()
+    for name, h in SOLITARY:
+        path = os.path.join(cases_dir, name + ".yaml")
+        if not os.path.exists(path):
+            continue
+        out = swe.estimate(swe.case_from_yaml(path), samples=201, modes=20)
+        readings.add(f"{out['particle_reading_over_sigma_f']:.2f}")
+        cells = []
+        for key in ("particles", "surface"):
+            c = out["cascade"][key]
+            tau, x = c["breaks"][0] if c["breaks"] else (None, None)
+            cells += [f"{x:.3f} ({tau:+.2f})" if c["breaks"] else "-", str(c["pieces"]), fmt(c["first_piece_over_D"])]
+        d = best.get(name) or {}
+        sph = "-"
+        if d.get("first_plastic"):
+            t, x = d["first_plastic"]
+            t0 = d.get("crest_at_edge_nd")
+            sph = f"{x:.3f} ({t - t0:+.2f})" if t0 is not None else f"{x:.3f} (t = {t:.2f})"
+        s = d.get("summary")
+        lf, kind = first_piece_length(s) if s else (None, "")
+        rows.append(f"| {h} | {out['T_nd']:.2f} | {out['peak_over_sigma_f']:.2f} | {out['peak_along_over_D']:.2f} "
+                    f"({out['peak_tau_nd']:+.2f}, {out['peak_fibre']}) | " + " | ".join(cells) +
+                    f" | {out['crest_at_far_end_over_H']:.2f} | {sph} | {fmt(lf)}{kind} |")
+    if not rows:
+        return []
+    return ["", "## Solitary waves by linear theory (Fig. 19)", "",
+            "The case's floe as a free thin elastic plate under its solitary wave, the record H sech^2(tau / T) at "
+            "the floe's up-wave edge written as linear components (tools/solitary_wave_envelope.py). It breaks where "
+            "and when a piece first reaches the strength; each part then goes on as a free plate of its own "
+            "(tools/linear_floe_response.py). Linear theory lets the crest disperse (its height at the floe's far "
+            "end is a column) and leaves out the overwash. The particle reading (A.9, the case files' default) needs "
+            "about " + " or ".join(sorted(readings)) + " sigma_f at the surface; the surface reading sigma_f. "
+            "Places from the floe's up-wave edge in D; times (in brackets) t - t_c in sqrt(D/g), t_c when "
+            "Goring's crest reaches the up-wave edge. The SPH columns are the runs' (at D/80): where and when the "
+            "plastic strain first passed 0, and the first piece. Computed from cases/paper/ when this report is "
+            "written.", "",
+            "| H / D | T / sqrt(D/g) | intact floe's peak tension / sigma_f | at x / D (t - t_c, fibre) "
+            "| first break, particle reading: x / D (t - t_c) | pieces | first piece / D "
+            "| first break, surface reading: x / D (t - t_c) | pieces | first piece / D "
+            "| linear crest at the far end / H | SPH first plastic strain: x / D (t - t_c) | SPH first piece / D |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"] + rows
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("runs", nargs="*", help="folders of run output folders")
@@ -675,6 +739,7 @@ def main():
             continue
         lf, kind = first_piece_length(s)
         lines.append(f"| {h} | {pieces_text(s)} | {fmt(lf)}{kind} | {crack_text(best[name])} | {status_text(s)} |")
+    lines += solitary_linear_lines(a.cases, best)
     lines += ["", "## Separation model (Section 5.1.6, Fig. 17)", "",
               "Each pair is one case with the separation model (Eq. 40 breaks a stretched bond) and without it "
               "(ice.separation=false). The opening is measured at the first fracture event of the run with the "

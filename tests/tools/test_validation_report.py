@@ -16,14 +16,46 @@ import numpy as np
 TOOLS = os.path.join(os.path.dirname(__file__), "..", "..", "tools")
 REPORT = os.path.join(TOOLS, "validation_report.py")
 PAPER_CASES = os.path.join(TOOLS, "..", "cases", "paper")
-# The report's linear tables come from the case files. The focused groups' cascade takes seconds
-# and the report is written some forty times here, so the other tests give it the paper's case
-# files without the focused ones; the Fig. 22 test writes its own report with all of them.
-_NO_FOCUSED = tempfile.TemporaryDirectory()
+# The report's linear tables come from the case files. The focused groups' and the solitary
+# waves' cascades take seconds and the report is written some forty times here, so the other
+# tests give it the paper's case files without those; the Fig. 19 and Fig. 22 tests read one
+# report written with all of them (full_report).
+_FAST_CASES = tempfile.TemporaryDirectory()
 for _name in os.listdir(PAPER_CASES):
-    if not _name.startswith("focused_"):
-        os.symlink(os.path.abspath(os.path.join(PAPER_CASES, _name)), os.path.join(_NO_FOCUSED.name, _name))
-FAST = ["--cases", _NO_FOCUSED.name]
+    if not _name.startswith(("focused_", "solitary_")):
+        os.symlink(os.path.abspath(os.path.join(PAPER_CASES, _name)), os.path.join(_FAST_CASES.name, _name))
+FAST = ["--cases", _FAST_CASES.name]
+_FULL = {}
+
+
+def full_report():
+    """The report from every case file of cases/paper, with one synthetic solitary H = 0.3 D run
+    (first plastic strain at t = 3.5 s, 0.6 m along its floe; Goring's crest at its edge, 8 D from
+    the paddle, at t = 19.04 sqrt(D/g)), written once."""
+    if "text" not in _FULL:
+        runs = tempfile.mkdtemp()
+        run = os.path.join(runs, "solitary_h030")
+        os.makedirs(run)
+        with open(os.path.join(PAPER_CASES, "solitary_h030.yaml")) as f:
+            case = f.read().replace("left_edge: 29 D", "left_edge: 8 D")
+        with open(os.path.join(run, "case.yaml"), "w") as f:
+            f.write(case)
+        with open(os.path.join(run, "summary.json"), "w") as f:
+            json.dump({"status": "completed", "depth_m": 0.4, "t_end_nd": 28.0, "pieces": 2,
+                       "piece_lengths_m": [0.5, 1.0], "fracture_length_over_D": 1.25}, f)
+        with open(os.path.join(run, "timeseries.csv"), "w") as f:
+            f.write("t_s,max_plastic_strain,ice_max_principal_stress_along_m\n3.4,0,0.6\n3.5,0.01,0.2\n")
+        out = os.path.join(runs, "all_cases.md")
+        subprocess.run([sys.executable, REPORT, runs, "--out", out], check=True, capture_output=True)
+        with open(out) as f:
+            _FULL["text"] = f.read()
+    return _FULL["text"]
+
+
+def section(text, title):
+    """The rows (cells) of the table under '## TITLE' whose first cell starts with '0.'."""
+    body = text.split(f"## {title}")[1].split("\n## ")[0]
+    return [[c.strip() for c in line.strip("|").split("|")] for line in body.splitlines() if line.startswith("| 0.")]
 
 
 def write_snapshot(path, time_s, x, strain, sxx):
@@ -130,13 +162,8 @@ class ValidationReport(SyntheticRuns):
         # The paper (Fig. 22): the pieces grow in number with A_f, and there is always a crack near
         # the focal point: the first break lies within 0.5 D of the focus at the floe's middle.
         self.assertNotIn("by linear theory (Fig. 22)", self.text)  # FAST
-        out = os.path.join(self.runs, "all_cases.md")
-        subprocess.run([sys.executable, REPORT, self.runs, "--out", out], check=True, capture_output=True)
-        with open(out) as f:
-            section = f.read().split("## Focused wave groups by linear theory (Fig. 22)")[1].split("\n## ")[0]
-        rows = [[c.strip() for c in line.strip("|").split("|")] for line in section.splitlines()
-                if line.startswith("| 0.")]
-        self.assertEqual([r[0] for r in rows], ["0.05", "0.075", "0.1"], section)
+        rows = section(full_report(), "Focused wave groups by linear theory (Fig. 22)")
+        self.assertEqual([r[0] for r in rows], ["0.05", "0.075", "0.1"], rows)
         for column in (4, 6):  # pieces by the particle and the surface readings
             pieces = [int(r[column]) for r in rows]
             self.assertTrue(all(a <= b for a, b in zip(pieces, pieces[1:])), pieces)
@@ -144,6 +171,29 @@ class ValidationReport(SyntheticRuns):
         for r in rows:
             first = float(r[5].split(" ")[0])
             self.assertLess(abs(first - float(r[1])), 0.5, r)
+
+    def test_linear_theory_of_the_solitary_waves_beside_the_runs(self):
+        # Each floe hogs most near its middle under the crest (the paper: "upward bending in the
+        # middle part under the solitary wave crest"), more for a higher wave; it breaks first
+        # before the crest reaches it, within the floe's middle half, and the cascade's first piece
+        # begins at the first break or up-wave of it.
+        self.assertNotIn("by linear theory (Fig. 19)", self.text)  # FAST
+        rows = section(full_report(), "Solitary waves by linear theory (Fig. 19)")
+        self.assertEqual([r[0] for r in rows], ["0.15", "0.225", "0.3"], rows)
+        peaks = [float(r[2]) for r in rows]
+        self.assertTrue(peaks[0] < peaks[1] < peaks[2], peaks)
+        for r in rows:
+            self.assertIn("top", r[3])
+            self.assertLess(abs(float(r[3].split(" ")[0]) - 1.875), 0.2, r)
+            x, tau = r[4].split(" ")
+            self.assertTrue(0.94 < float(x) < 2.81 and float(tau.strip("()")) < 1.0, r)
+            self.assertLessEqual(float(r[6]), float(x) + 1e-9, r)
+            self.assertLess(float(r[10]), 1.0, r)  # the linear crest disperses over the floe
+        # The synthetic H = 0.3 D run: its first plastic strain at 0.6 m = 1.5 D (the step before
+        # the yield), at t = 3.5 s = 17.33 sqrt(D/g), 1.71 before its crest reached the edge.
+        self.assertEqual(rows[2][11], "1.500 (-1.71)")
+        self.assertEqual(rows[2][12], "1.25")
+        self.assertEqual(rows[0][11:], ["-", "-"])
 
     def test_frozen_force_pairs_beside_the_papers(self):
         os.makedirs(os.path.join(self.runs, "case_a_no_treatment"))
