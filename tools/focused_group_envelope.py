@@ -11,8 +11,9 @@ whole envelope): sigma_f at the surface, and the paper's reading at the particle
 which the outer particle row, dx / 2 inside the surface, must reach sigma_f (about sigma_f /
 (1 - dx / th) at the surface; docs/ice-model.md).
 
-A piece count by tools/linear_floe_response.py's cascade: the floe breaks where and when a piece
-first reaches the strength, and each part goes on as a free plate of its own in the same group.
+A piece count by tools/linear_floe_response.py's cascades: the floe breaks where and when a piece
+first reaches the strength, and each part goes on as a free plate of its own in the same group;
+or each break is a hinge that carries shear and the floe stays one plate.
 
     tools/focused_group_envelope.py cases/paper/focused_a010.yaml [--focus-along 2] [--json]
 
@@ -49,11 +50,6 @@ def case_from_yaml(path):
     case.update({"A_f": r.length(w + "amplitude"), "components": int(components), "f_min": f_min,
                  "f_max": f_max, "focus_along": r.length(w + "x_focus") - r.length("ice.floe.left_edge")})
     return case
-
-
-def piece_case(case, start, length):
-    """The part [start, start + length] of the floe [m from its up-wave edge] as a floe of its own."""
-    return dict(case, L=length, focus_along=case["focus_along"] - start)
 
 
 def frequencies(case):
@@ -105,13 +101,13 @@ def estimate(case, window_nd=20.0, samples=401, modes=40):
 
     chip = lfr.CHIP_MARGIN_SPACINGS * case["dx"]
     broken = {k: cascade(case, v, window_nd * unit, chip, modes=modes) for k, v in thresholds.items()}
-
-    def pieces(breaks):
-        return {"pieces": len(breaks) + 1, "breaks": [[round(t / unit, 3), round(x / D, 4)] for t, x in breaks],
-                "piece_lengths_over_D": [round(p / D, 4) for p in lfr.piece_lengths(case, breaks)]}
+    group = spectrum(case)
+    hinged = {k: lfr.hinged_cascade(case, group, v, -window_nd * unit, window_nd * unit, chip,
+                                    modes=modes) for k, v in thresholds.items()}
 
     return {"case": case["name"], "A_f_over_D": case["A_f"] / D, "focus_along_over_D": case["focus_along"] / D,
-            "cascade": {k: pieces(v) for k, v in broken.items()},
+            "cascade": {k: lfr.breaks_summary(case, v) for k, v in broken.items()},
+            "hinged_cascade": {k: lfr.breaks_summary(case, v) for k, v in hinged.items()},
             "peak_along_over_D": float(resp.x[i] / D), "peak_tau_nd": float(when[i] / unit),
             "peak_fibre": "top" if top[i] else "bottom", "peak_over_sigma_f": float(stress[i] / sigma_f),
             "particle_reading_over_sigma_f": particles / sigma_f, "strength_at": case["strength_at"],
@@ -152,6 +148,9 @@ def main(argv=None):
         breaks = ", ".join(f"{x:.3f} D at {t:+.2f}" for t, x in c["breaks"]) or "none"
         print(f"    breaking in turn, each piece a free plate from its break on: {c['pieces']} piece(s); "
               f"breaks (x, t - t_f): {breaks}; lengths {c['piece_lengths_over_D']} D")
+        c = out["hinged_cascade"][key]
+        breaks = ", ".join(f"{x:.3f} D at {t:+.2f}" for t, x in c["breaks"]) or "none"
+        print(f"    the breaks as hinges (shear carried across): {c['pieces']} piece(s); breaks (x, t - t_f): {breaks}")
     return 0
 
 

@@ -143,68 +143,126 @@ def _depth_products(p, q, h):
     return ((1.0 - eP * eQ) / s + diff) / ((1.0 + eP) * (1.0 + eQ))
 
 
-def solve(L, h, th, E, nu, rho_i, omega, modes=40, rho_w=1000.0, g=9.81):
+def solve(L, h, th, E, nu, rho_i, omega, modes=40, rho_w=1000.0, g=9.81, hinges=(), joint="hinge"):
     """Complex amplitudes for a unit incident potential at the surface. Returns a dict with the
     reflection R and transmission T of the travelling wave and a function of x for the plate's
-    deflection derivatives per metre of incident wave amplitude."""
+    deflection derivatives per metre of incident wave amplitude.
+
+    hinges: places [m from the up-wave edge, inside (0, L)] where the floe is cut through and
+    pinned: the deflection and the shear go on across, the moment is zero on either side, the
+    slope may jump (a crack through the thickness that still carries shear). joint="continuous"
+    joins the parts as one plate instead (w and its first three derivatives go on), which must
+    give the unbroken plate."""
     K = omega**2 / g
     EI = E / (1.0 - nu**2) * th**3 / 12.0
     beta, gamma = EI / (rho_w * g), rho_i * th / rho_w
+    cuts = sorted(float(x) for x in hinges)
+    if any(not 0.0 < x < L for x in cuts) or len(set(cuts)) != len(cuts):
+        raise ValueError(f"hinges at {cuts}: expected distinct places inside the floe (0, {L:g}) m")
+    if joint not in ("hinge", "continuous"):
+        raise ValueError(f"joint {joint!r}: expected hinge or continuous")
+    edges = np.array([0.0] + cuts + [L])
+    S = len(edges) - 1  # segments
     k = open_water_roots(K, h, modes)          # M + 1
     kap = plate_roots(K, h, beta, gamma, modes)  # M + 3
     M1, P = len(k), len(kap)
     A = _depth_products(k, k, h).diagonal()    # open-water modes are orthogonal
     B = _depth_products(k, kap, h)             # (M+1) x (M+3)
-    E_L = np.exp(1j * kap * L)
-    # Unknowns: R (M+1), T (M+1), a (M+3), b (M+3).
-    n_unk = 2 * M1 + 2 * P
-    iR, iT, ia, ib = 0, M1, 2 * M1, 2 * M1 + P
+    # Segment s: phi = sum (a e^{i kap (x - x_s)} + b e^{-i kap (x - x_{s+1})}) psi(z), each
+    # term decaying away from its own end; E_s[s] = e^{i kap l_s}.
+    E_s = [np.exp(1j * kap * (edges[s + 1] - edges[s])) for s in range(S)]
+    iR, iT = 0, M1
+    ia = [2 * M1 + 2 * P * s for s in range(S)]
+    ib = [i + P for i in ia]
+    n_unk = 2 * M1 + 2 * P * S
     Asys = np.zeros((n_unk, n_unk), complex)
     rhs = np.zeros(n_unk, complex)
     row = 0
+    first, last = 0, S - 1
     for n in range(M1):  # phi continuous at x = 0
         Asys[row, iR + n] = A[n]
-        Asys[row, ia:ia + P] = -B[n]
-        Asys[row, ib:ib + P] = -B[n] * E_L
+        Asys[row, ia[first]:ia[first] + P] = -B[n]
+        Asys[row, ib[first]:ib[first] + P] = -B[n] * E_s[first]
         rhs[row] = -A[0] if n == 0 else 0.0
         row += 1
     for n in range(M1):  # phi_x continuous at x = 0
         Asys[row, iR + n] = -1j * k[n] * A[n]
-        Asys[row, ia:ia + P] = -B[n] * 1j * kap
-        Asys[row, ib:ib + P] = B[n] * 1j * kap * E_L
+        Asys[row, ia[first]:ia[first] + P] = -B[n] * 1j * kap
+        Asys[row, ib[first]:ib[first] + P] = B[n] * 1j * kap * E_s[first]
         rhs[row] = -1j * k[0] * A[0] if n == 0 else 0.0
         row += 1
     for n in range(M1):  # phi continuous at x = L
         Asys[row, iT + n] = A[n]
-        Asys[row, ia:ia + P] = -B[n] * E_L
-        Asys[row, ib:ib + P] = -B[n]
+        Asys[row, ia[last]:ia[last] + P] = -B[n] * E_s[last]
+        Asys[row, ib[last]:ib[last] + P] = -B[n]
         row += 1
     for n in range(M1):  # phi_x continuous at x = L
         Asys[row, iT + n] = 1j * k[n] * A[n]
-        Asys[row, ia:ia + P] = -B[n] * 1j * kap * E_L
-        Asys[row, ib:ib + P] = B[n] * 1j * kap
+        Asys[row, ia[last]:ia[last] + P] = -B[n] * 1j * kap * E_s[last]
+        Asys[row, ib[last]:ib[last] + P] = B[n] * 1j * kap
         row += 1
-    # Free edges: no moment (w'' = 0) and no shear (w''' = 0) at x = 0 and L.
-    # w ~ sum kap t (a e^{i kap x} + b e^{-i kap (x - L)}), t = tanh(kap h).
+    for s in range(1, S):  # phi and phi_x of the water under the plate go on across each cut
+        u, v = s - 1, s
+        for n in range(M1):
+            Asys[row, ia[u]:ia[u] + P] = B[n] * E_s[u]
+            Asys[row, ib[u]:ib[u] + P] = B[n]
+            Asys[row, ia[v]:ia[v] + P] = -B[n]
+            Asys[row, ib[v]:ib[v] + P] = -B[n] * E_s[v]
+            row += 1
+            Asys[row, ia[u]:ia[u] + P] = B[n] * 1j * kap * E_s[u]
+            Asys[row, ib[u]:ib[u] + P] = -B[n] * 1j * kap
+            Asys[row, ia[v]:ia[v] + P] = -B[n] * 1j * kap
+            Asys[row, ib[v]:ib[v] + P] = B[n] * 1j * kap * E_s[v]
+            row += 1
+    # w ~ sum kap t (a e^{i kap (x - x_s)} + b e^{-i kap (x - x_{s+1})}), t = tanh(kap h).
     wt = kap * np.tanh(kap * h)
+
+    def put(s, d, at_end, sign=1.0):
+        """Adds sign w^(d) of segment s at its down-wave (at_end) or up-wave end to this row."""
+        ea, eb = (E_s[s], 1.0) if at_end else (1.0, E_s[s])
+        Asys[row, ia[s]:ia[s] + P] += sign * wt * (1j * kap) ** d * ea
+        Asys[row, ib[s]:ib[s] + P] += sign * wt * (-1j * kap) ** d * eb
+
+    # Free edges: no moment (w'' = 0) and no shear (w''' = 0) at x = 0 and L.
     for d in (2, 3):
-        Asys[row, ia:ia + P] = wt * (1j * kap) ** d
-        Asys[row, ib:ib + P] = wt * (-1j * kap) ** d * E_L
+        put(first, d, False)
         row += 1
-        Asys[row, ia:ia + P] = wt * (1j * kap) ** d * E_L
-        Asys[row, ib:ib + P] = wt * (-1j * kap) ** d
+        put(last, d, True)
         row += 1
+    for s in range(1, S):
+        if joint == "hinge":  # no moment on either side; deflection and shear go on
+            put(s - 1, 2, True)
+            row += 1
+            put(s, 2, False)
+            row += 1
+            orders = (0, 3)
+        else:
+            orders = (0, 1, 2, 3)
+        for d in orders:
+            put(s - 1, d, True)
+            put(s, d, False, -1.0)
+            row += 1
     sol = np.linalg.solve(Asys, rhs)
     R, T = sol[iR:iR + M1], sol[iT:iT + M1]
-    a, b = sol[ia:ia + P], sol[ib:ib + P]
+    coef = [(sol[ia[s]:ia[s] + P], sol[ib[s]:ib[s] + P]) for s in range(S)]
     amplitude = omega / g  # incident surface elevation of a unit surface potential
 
     def deflection(x, d=0):
-        """d-th x derivative of the plate's deflection, per metre of incident amplitude."""
-        x = np.atleast_1d(np.asarray(x, float))[:, None]
-        terms = wt * ((1j * kap) ** d * a * np.exp(1j * kap * x)
-                      + (-1j * kap) ** d * b * np.exp(-1j * kap * (x - L)))
-        return 1j * terms.sum(axis=1) / omega / amplitude  # w = i phi_z / omega
+        """d-th x derivative of the plate's deflection, per metre of incident amplitude; at a
+        hinge, the down-wave segment's."""
+        x = np.atleast_1d(np.asarray(x, float))
+        seg = np.clip(np.searchsorted(edges, x, side="right") - 1, 0, S - 1)
+        out = np.zeros(x.shape, complex)
+        for s in range(S):
+            here = seg == s
+            if not here.any():
+                continue
+            xs = x[here][:, None]
+            a, b = coef[s]
+            terms = wt * ((1j * kap) ** d * a * np.exp(1j * kap * (xs - edges[s]))
+                          + (-1j * kap) ** d * b * np.exp(-1j * kap * (xs - edges[s + 1])))
+            out[here] = 1j * terms.sum(axis=1) / omega / amplitude  # w = i phi_z / omega
+        return out
 
     return {"R": R[0], "T": T[0], "deflection": deflection, "EI": EI}
 

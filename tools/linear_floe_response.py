@@ -73,15 +73,16 @@ class PlateResponse:
     """The curvature of the piece [start, start + length] of the floe (m from its up-wave edge;
     the whole floe by default) in the incident spectrum; x along the piece."""
 
-    def __init__(self, case, spectrum, start=0.0, length=None, samples=401, modes=40):
-        self.case, self.spectrum, self.start = case, spectrum, start
+    def __init__(self, case, spectrum, start=0.0, length=None, samples=401, modes=40, hinges=()):
+        self.spectrum, self.start = spectrum, start
         self.length = case["L"] if length is None else length
+        self.hinges = tuple(hinges)  # m along the piece: cracks through it that carry shear
         self.x = np.linspace(0.0, self.length, samples)
         self.omega, self.k = spectrum.omega, spectrum.k
         rows = []
         for w, k, a in zip(self.omega, self.k, spectrum.amplitude):
             sol = hydroelastic_floe.solve(self.length, case["h"], case["th"], case["E"], case["nu"],
-                                          case["rho_i"], w, modes, g=case["g"])
+                                          case["rho_i"], w, modes, g=case["g"], hinges=self.hinges)
             # hydroelastic_floe's deflection is per metre of the incident wave's real amplitude
             # omega / g of a unit potential, whose complex elevation is i omega / g (eta = -Phi_t
             # / g): / 1j makes it per metre of complex elevation e^{i k x - i w t} at the piece's
@@ -167,10 +168,50 @@ def cascade(case, spectrum, threshold, tau_from, tau_to, margin, most=24, modes=
     return sorted(breaks)
 
 
+def hinged_cascade(case, spectrum, threshold, tau_from, tau_to, margin, most=24, samples=201, modes=40):
+    """As cascade, but a break is a hinge (tools/hydroelastic_floe.py: deflection and shear go on
+    across it, no moment): the floe stays one plate, and the next break is where and when it first
+    reaches the threshold farther than `margin` from its ends and from every hinge. The other
+    limit of a crack through the thickness: the SPH's yielded section carries shear and some
+    moment, the cascade's parts neither. Returns the breaks [(tau [s], x [m])], in time."""
+    breaks = []
+    t0 = tau_from
+    while True:
+        resp = PlateResponse(case, spectrum, samples=samples, modes=modes, hinges=[x for _, x in breaks])
+        inner = (resp.x >= margin) & (resp.x <= case["L"] - margin)
+        for _, x in breaks:
+            inner &= np.abs(resp.x - x) >= margin
+        hit = None
+        for chunk, kappa in resp.curvature_in_time(t0, tau_to):
+            stress = resp.stress_per_curvature * np.abs(kappa) * inner
+            over = np.nonzero(stress.max(axis=1) >= threshold)[0]
+            if len(over):
+                j = over[0]
+                hit = (float(chunk[j]), float(resp.x[int(np.argmax(stress[j]))]))
+                break
+        if hit is None:
+            return breaks
+        if len(breaks) == most:
+            raise RuntimeError(f"the hinged cascade passed {most} breaks: a strength or a wave far from the paper's?")
+        breaks.append(hit)
+        t0 = hit[0]
+
+
 def piece_lengths(case, breaks):
     """The pieces' lengths [m] that the breaks [(tau, x)] cut the floe into, from its up-wave edge."""
     edges = [0.0] + sorted(x for _, x in breaks) + [case["L"]]
     return [b - a for a, b in zip(edges, edges[1:])]
+
+
+def breaks_summary(case, breaks):
+    """The breaks [(tau [s], x [m])] as the tools print them: tau / sqrt(D/g), x / D, the pieces'
+    lengths / D from the up-wave edge and their number."""
+    D = case["D"]
+    unit = math.sqrt(D / case["g"])
+    lengths = piece_lengths(case, breaks)
+    return {"pieces": len(breaks) + 1, "first_piece_over_D": round(lengths[0] / D, 4),
+            "breaks": [[round(tau / unit, 3), round(x / D, 4)] for tau, x in breaks],
+            "piece_lengths_over_D": [round(p / D, 4) for p in lengths]}
 
 
 def zones(x, stress, threshold):

@@ -14,8 +14,9 @@ crest moves at the linear long-wave speed, not c. It also leaves out the overwas
 and our floe's freeboard is 0.44 dx).
 
 It prints where and when the intact floe's surface tension peaks, and tools/linear_floe_response.py's
-cascade of breaks (the strength at the surface, and the paper's reading at the particles, A.9):
-the first piece from the up-wave edge is Fig. 19's L_f.
+cascades of breaks (the strength at the surface, and the paper's reading at the particles, A.9),
+with the parts free plates and with the breaks as hinges that carry shear: the first piece from
+the up-wave edge is Fig. 19's L_f.
 
     tools/solitary_wave_envelope.py cases/paper/solitary_h015.yaml [--left-edge 8] [--json]
 
@@ -68,8 +69,9 @@ def crest_at_edge_time(case):
 
 
 # Components above this fraction of the heave resonance w^2 = g / (rho_I th / rho_w) are left
-# out: hydroelastic_floe's plate has none at or past it, and a solitary wave carries there
-# (T w ~ 8 for H = 0.3 D) about 1e-4 of its spectrum's peak.
+# out: hydroelastic_floe.plate_roots refuses frequencies at or past it, and a solitary wave
+# carries there (T w ~ 8 for H = 0.3 D) about 1e-4 of its spectrum's peak; 0.8 or 0.95 move the
+# first break by at most 0.03 sqrt(D/g).
 RESONANCE_FRACTION = 0.9
 
 
@@ -110,16 +112,14 @@ def estimate(case, samples=401, modes=40, period_nd=100.0):
     chip = lfr.CHIP_MARGIN_SPACINGS * case["dx"]
     t_edge = crest_at_edge_time(case)
 
-    def pieces(breaks):
-        lengths = lfr.piece_lengths(case, breaks)
-        return {"pieces": len(breaks) + 1, "first_piece_over_D": round(lengths[0] / D, 4),
-                "breaks": [[round(tau / unit, 3), round(x / D, 4)] for tau, x in breaks],
-                "piece_lengths_over_D": [round(p / D, 4) for p in lengths]}
-
-    cascades = {k: pieces(lfr.cascade(case, waves, v, tau_from, tau_to, chip, modes=modes))
+    cascades = {k: lfr.breaks_summary(case, lfr.cascade(case, waves, v, tau_from, tau_to, chip, modes=modes))
                 for k, v in thresholds.items()}
+    hinged = {k: lfr.breaks_summary(case, lfr.hinged_cascade(case, waves, v, tau_from, tau_to, chip, modes=modes))
+              for k, v in thresholds.items()}
+    # The series leaves out the record's mean over its period, 2 H T / period: put back, the
+    # crest's height where the floe ends.
     taus = np.linspace(tau_from, tau_to, 801)
-    at_far_end = waves.elevation([L], taus)[:, 0]
+    at_far_end = waves.elevation([L], taus)[:, 0] + 2.0 * case["H"] * T / (period_nd * unit)
     return {"case": case["name"], "H_over_D": case["H"] / D, "T_nd": T / unit,
             "components": len(waves.omega), "omega_max_nd": float(waves.omega.max() * unit),
             "crest_at_edge_t_nd": t_edge / unit, "left_edge_over_D": case["left_edge"] / D,
@@ -127,7 +127,7 @@ def estimate(case, samples=401, modes=40, period_nd=100.0):
             "peak_along_over_D": float(resp.x[i] / D), "peak_tau_nd": float(when[i] / unit),
             "peak_fibre": "top" if top[i] else "bottom", "peak_over_sigma_f": float(stress[i] / sigma_f),
             "particle_reading_over_sigma_f": thresholds["particles"] / sigma_f, "strength_at": case["strength_at"],
-            "cascade": cascades,
+            "cascade": cascades, "hinged_cascade": hinged,
             "envelope": {"x_over_D": (resp.x / D).tolist(), "over_sigma_f": (stress / sigma_f).tolist()}}
 
 
@@ -164,6 +164,10 @@ def main(argv=None):
         breaks = ", ".join(f"{x:.3f} D at t = {t0 + tau:.2f}" for tau, x in c["breaks"]) or "none"
         print(f"  breaking in turn at {label}{used}: {c['pieces']} piece(s), first piece {c['first_piece_over_D']:.3f} D; "
               f"breaks {breaks}; lengths {c['piece_lengths_over_D']} D")
+        c = out["hinged_cascade"][key]
+        breaks = ", ".join(f"{x:.3f} D at t = {t0 + tau:.2f}" for tau, x in c["breaks"]) or "none"
+        print(f"    the breaks as hinges (shear carried across): {c['pieces']} piece(s), first piece "
+              f"{c['first_piece_over_D']:.3f} D; breaks {breaks}")
     return 0
 
 

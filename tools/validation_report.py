@@ -323,7 +323,7 @@ def crest_at_edge(runs, name):
     import solitary_wave_envelope as swe
     try:
         case = swe.case_from_yaml(os.path.join(runs, name, "case.yaml"))
-    except SystemExit:
+    except (SystemExit, ValueError, TypeError, KeyError, AttributeError):
         return None
     return swe.crest_at_edge_time(case) / math.sqrt(case["D"] / case["g"])
 
@@ -625,6 +625,8 @@ def focused_linear_lines(cases_dir):
             c = out["cascade"][key]
             breaks = ", ".join(f"{x:.2f} ({t:+.1f})" for t, x in c["breaks"]) or "-"
             cells += [str(c["pieces"]), breaks]
+        hinged = out["hinged_cascade"]["particles"]["breaks"]
+        cells.append(", ".join(f"{x:.2f} ({t:+.1f})" for t, x in hinged) or "-")
         rows.append(f"| {af} | {out['focus_along_over_D']:.3f} | {out['peak_over_sigma_f']:.2f} | "
                     f"{out['peak_along_over_D']:.2f} ({out['peak_tau_nd']:+.1f}) | " + " | ".join(cells) + " |")
     if not rows:
@@ -633,14 +635,16 @@ def focused_linear_lines(cases_dir):
             "The intact floe as a free thin elastic plate under the case's 29 linear components "
             "(tools/focused_group_envelope.py). It breaks where and when a piece first reaches the strength; each "
             "part then goes on as a free plate of its own in the same incident group, with its steady answer from "
-            "the break on (the neighbours' scattering and the transient left out). The particle reading (A.9, the "
+            "the break on (the neighbours' scattering and the transient left out); in the last column the breaks are "
+            "hinges instead, which carry shear and no moment. The particle reading (A.9, the "
             "case files' default) needs about sigma_f / (1 - dx / th) = " + " or ".join(sorted(readings)) +
             " sigma_f at the surface; the surface reading sigma_f. Places from the floe's up-wave edge "
             "in D, times t - t_f in sqrt(D/g). Computed from cases/paper/ (focus at the floe's middle; the "
             "reduced profile's runs have it at 2 D) when this report is written.", "",
             "| A_f / D | focus at x / D | intact floe's peak tension / sigma_f | at x / D (t - t_f) "
-            "| pieces, particle reading | breaks at x / D (t - t_f) | pieces, surface reading | breaks at x / D (t - t_f) |",
-            "|---|---|---|---|---|---|---|---|"] + rows
+            "| pieces, particle reading | breaks at x / D (t - t_f) | pieces, surface reading | breaks at x / D (t - t_f) "
+            "| breaks as hinges, particle reading: x / D (t - t_f) |",
+            "|---|---|---|---|---|---|---|---|---|"] + rows
 
 
 def solitary_linear_lines(cases_dir, best):
@@ -661,12 +665,16 @@ def solitary_linear_lines(cases_dir, best):
             c = out["cascade"][key]
             tau, x = c["breaks"][0] if c["breaks"] else (None, None)
             cells += [f"{x:.3f} ({tau:+.2f})" if c["breaks"] else "-", str(c["pieces"]), fmt(c["first_piece_over_D"])]
+        hinged = out["hinged_cascade"]["particles"]["breaks"]
+        cells.append(", ".join(f"{x:.3f} ({tau:+.2f})" for tau, x in hinged) or "-")
         d = best.get(name) or {}
         sph = "-"
         if d.get("first_plastic"):
             t, x = d["first_plastic"]
             t0 = d.get("crest_at_edge_nd")
             sph = f"{x:.3f} ({t - t0:+.2f})" if t0 is not None else f"{x:.3f} (t = {t:.2f})"
+            if d.get("dx_over_D"):
+                sph += f", D/{1.0 / d['dx_over_D']:.0f}"
         s = d.get("summary")
         lf, kind = first_piece_length(s) if s else (None, "")
         rows.append(f"| {h} | {out['T_nd']:.2f} | {out['peak_over_sigma_f']:.2f} | {out['peak_along_over_D']:.2f} "
@@ -678,18 +686,21 @@ def solitary_linear_lines(cases_dir, best):
             "The case's floe as a free thin elastic plate under its solitary wave, the record H sech^2(tau / T) at "
             "the floe's up-wave edge written as linear components (tools/solitary_wave_envelope.py). It breaks where "
             "and when a piece first reaches the strength; each part then goes on as a free plate of its own "
-            "(tools/linear_floe_response.py). Linear theory lets the crest disperse (its height at the floe's far "
+            "(tools/linear_floe_response.py); in the hinged column the breaks are hinges instead, which carry "
+            "shear and no moment, and the floe stays one plate. Linear theory lets the crest disperse (its height at the floe's far "
             "end is a column) and leaves out the overwash. The particle reading (A.9, the case files' default) needs "
             "about " + " or ".join(sorted(readings)) + " sigma_f at the surface; the surface reading sigma_f. "
             "Places from the floe's up-wave edge in D; times (in brackets) t - t_c in sqrt(D/g), t_c when "
-            "Goring's crest reaches the up-wave edge. The SPH columns are the runs' (at D/80): where and when the "
-            "plastic strain first passed 0, and the first piece. Computed from cases/paper/ when this report is "
-            "written.", "",
+            "Goring's crest reaches the up-wave edge. The fibre is that of the intact floe's peak; a break before the "
+            "crest reaches the floe's middle is on the wave's front face. The SPH columns are the runs' (their "
+            "resolution given; the reduced profile's floe 8 D from the paddle, t_c from each run's own case): where "
+            "and when the plastic strain first passed 0, and the first piece. The linear columns are computed from "
+            "cases/paper/ when this report is written; they do not depend on the floe's distance from the paddle.", "",
             "| H / D | T / sqrt(D/g) | intact floe's peak tension / sigma_f | at x / D (t - t_c, fibre) "
             "| first break, particle reading: x / D (t - t_c) | pieces | first piece / D "
             "| first break, surface reading: x / D (t - t_c) | pieces | first piece / D "
-            "| linear crest at the far end / H | SPH first plastic strain: x / D (t - t_c) | SPH first piece / D |",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"] + rows
+            "| breaks as hinges, particle reading: x / D (t - t_c) | linear crest at the far end / H | SPH first plastic strain: x / D (t - t_c) | SPH first piece / D |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"] + rows
 
 
 def main():

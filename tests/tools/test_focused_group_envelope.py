@@ -58,7 +58,7 @@ class FocusedGroupEnvelope(unittest.TestCase):
         # is x - 1 D along the floe.
         case = focused(E=100.0, rho_i=1.0)
         D = case["D"]
-        r = fge.GroupResponse(fge.piece_case(case, 1.0 * D, 2.0 * D), samples=101, modes=20)
+        r = fge.lfr.PlateResponse(case, fge.spectrum(case), start=1.0 * D, length=2.0 * D, samples=101, modes=20)
         a = case["A_f"] / case["components"]
         inner = (r.x > 0.2 * D) & (r.x < 1.8 * D)
         for tau in (0.0, 0.9):

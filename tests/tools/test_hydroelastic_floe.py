@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """tools/hydroelastic_floe.py: the linear plate-in-waves solution conserves energy, meets its
-free-edge conditions, converges in the number of evanescent modes, goes to open water for a
-vanishing plate and to the floe's own heave for a short stiff one; a case it cannot solve is
-refused by name. Run with Debian's /usr/bin/python3 (numpy, yaml)."""
+free-edge conditions (and a hinge its own), converges in the number of evanescent modes, goes
+to open water for a vanishing plate and to the floe's own heave for a short stiff one; a case it
+cannot solve is refused by name. Run with Debian's /usr/bin/python3 (numpy, yaml)."""
 import os
 import subprocess
 import sys
@@ -62,6 +62,36 @@ class HydroelasticFloe(unittest.TestCase):
         peaks = [hf.bending_envelope(case, m)[1].max() for m in (10, 20, 40)]
         self.assertLess(abs(peaks[1] - peaks[2]) / peaks[2], 1e-3)
         self.assertLess(abs(peaks[0] - peaks[2]) / peaks[2], 1e-3)
+
+    def test_joints_that_carry_everything_are_the_unbroken_plate(self):
+        case = hf.case_from_yaml(os.path.join(CASES, "case_a.yaml"))
+        args = (case["L"], case["h"], case["th"], case["E"], case["nu"], case["rho_i"], case["omega"], 20)
+        whole = hf.solve(*args, g=case["g"])
+        joined = hf.solve(*args, g=case["g"], hinges=[0.6, 1.1], joint="continuous")
+        x = np.linspace(0.0, case["L"], 301)
+        self.assertLess(abs(joined["R"] - whole["R"]) + abs(joined["T"] - whole["T"]), 1e-12)
+        for d in (0, 2):
+            ref = whole["deflection"](x, d)
+            self.assertLess(np.abs(joined["deflection"](x, d) - ref).max(), 1e-12 * np.abs(ref).max())
+
+    def test_a_hinge_carries_deflection_and_shear_but_no_moment(self):
+        case = hf.case_from_yaml(os.path.join(CASES, "case_a.yaml"))
+        args = (case["L"], case["h"], case["th"], case["E"], case["nu"], case["rho_i"], case["omega"], 20)
+        sol = hf.solve(*args, g=case["g"], hinges=[1.1, 0.6])
+        self.assertAlmostEqual(abs(sol["R"]) ** 2 + abs(sol["T"]) ** 2, 1.0, places=9)
+        scale = [np.abs(sol["deflection"](np.linspace(0.0, case["L"], 301), d)).max() for d in range(4)]
+        e = 1e-13  # either side of the hinge, near enough that the slope moves w by < 1e-12
+        for xh in (0.6, 1.1):
+            w = [sol["deflection"]([xh - e, xh + e], d) for d in range(4)]
+            self.assertLess(abs(w[0][0] - w[0][1]), 1e-9 * scale[0])        # deflection goes on
+            self.assertLess(abs(w[3][0] - w[3][1]), 1e-9 * scale[3])        # and shear
+            self.assertLess(np.abs(w[2]).max(), 1e-9 * scale[2])            # no moment either side
+            self.assertGreater(abs(w[1][0] - w[1][1]), 1e-3 * scale[1])     # the slope jumps
+        # The whole floe bends differently: the hinges are not free ends, nor a weld.
+        whole = hf.solve(*args, g=case["g"])
+        self.assertGreater(abs(sol["R"] - whole["R"]), 0.01)
+        with self.assertRaisesRegex(ValueError, r"expected distinct places inside the floe"):
+            hf.solve(*args, g=case["g"], hinges=[case["L"]])
 
     def test_a_vanishing_plate_is_open_water(self):
         sol = hf.solve(1.0, 0.4, 0.001, 1.9e7, 0.3, 1.0, 4.0, 40)

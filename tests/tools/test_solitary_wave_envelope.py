@@ -3,7 +3,7 @@
 rebuild the sech^2 record at the floe's edge; a soft, light floe, or a piece of it, bends as the
 linear surface does, and under a long low wave as the linear crest's curvature (long-wave
 dispersion to first order);
-the crest time is Goring's; the cascade's first break is the intact floe's first exceedance;
+the crest time is Goring's; both cascades break away from the ends and earlier breaks, in time;
 bad input is named. Run with Debian's /usr/bin/python3 (numpy, yaml)."""
 import math
 import os
@@ -68,7 +68,7 @@ class SolitaryWaveEnvelope(unittest.TestCase):
         # (3 c0^2)) / c0^2 = -2 H / (c0 T)^2 (1 + 8 D^2 / (3 (c0 T)^2)), (D / c0 T)^2 = (K / D)^2
         # D^2 (1 + H / D). Against the sech^2 crest's own -2 H (K / D)^2 that is (1 + H / D)(1 +
         # 2 H / D (1 + H / D)): the nonlinear crest's speed c above c0, and dispersion.
-        for h in (0.01, 0.02):
+        for h in (0.005, 0.01):
             case = solitary(E=100.0, rho_i=1.0, H=h * 0.4)
             D = case["D"]
             K, _, _ = swe.crest(case)
@@ -77,7 +77,8 @@ class SolitaryWaveEnvelope(unittest.TestCase):
             taus = np.linspace(-1.0, 1.0, 201) * math.sqrt(D / case["g"]) + r.x[j] / math.sqrt(case["g"] * D)
             kappa = r.curvature(taus)[:, j]
             expected = -2.0 * case["H"] * K**2 / D**2 * (1.0 + h) * (1.0 + 2.0 * h * (1.0 + h))
-            self.assertAlmostEqual(kappa.min() / expected, 1.0, delta=0.003, msg=h)
+            # Left out, the dispersive term would be 1% and 2% of it.
+            self.assertAlmostEqual(kappa.min() / expected, 1.0, delta=0.0015, msg=h)
 
     def test_the_crest_reaches_the_edge_when_gorings_trajectory_says(self):
         # chi = (K / D)(c t' - x - lambda) = 0, lambda = 3.8 D / K, t' from the paddle's start.
@@ -88,18 +89,30 @@ class SolitaryWaveEnvelope(unittest.TestCase):
         unit = math.sqrt(0.4 / 9.81)
         self.assertAlmostEqual(swe.crest_at_edge_time(case) / unit, 5.0 + (3.8 / K + 8.0) / math.sqrt(1.3), places=9)
 
-    def test_the_cascades_first_break_is_the_intact_floes_first_exceedance(self):
+    def test_the_cascades_break_away_from_ends_and_hinges_and_in_time(self):
         case = solitary()
         _, c, T = swe.crest(case)
         waves = swe.spectrum(case)
         chip = 4.0 * case["dx"]
-        threshold = lfr.particle_threshold(case)
-        first = lfr.first_exceedance(case, waves, 0.0, case["L"], threshold, -5 * T, 5 * T, chip, modes=20)
-        breaks = lfr.cascade(case, waves, threshold, -5 * T, 5 * T, chip, modes=20)
-        self.assertEqual(breaks[0], first)
-        self.assertTrue(all(chip <= x <= case["L"] - chip for _, x in breaks))
+        threshold = case["sigma_f"]
+        window = (-5 * T, case["L"] / c + 5 * T)
+        free = lfr.cascade(case, waves, threshold, *window, chip, modes=20)
+        hinged = lfr.hinged_cascade(case, waves, threshold, *window, chip, modes=20)
+        self.assertGreaterEqual(len(free), 2)
+        self.assertGreaterEqual(len(hinged), 2)
+        self.assertEqual(free[0], hinged[0])  # before any break the two floes are one
+        for breaks in (free, hinged):
+            self.assertEqual(breaks, sorted(breaks))
+            xs = [0.0, case["L"]]
+            for _, x in breaks:  # each farther than the margin from the ends and the earlier breaks
+                self.assertGreaterEqual(min(abs(x - e) for e in xs), chip - 1e-12, breaks)
+                xs.append(x)
+        # A margin of 0.45 L leaves only the floe's middle tenth to look in.
+        hit = lfr.first_exceedance(case, waves, 0.0, case["L"], 0.1 * threshold, *window, 0.45 * case["L"], modes=20)
+        self.assertLessEqual(abs(hit[1] - 0.5 * case["L"]), 0.05 * case["L"] + 1e-12)
         # Too strong a floe does not break.
-        self.assertEqual(lfr.cascade(case, waves, 100.0 * threshold, -5 * T, 5 * T, chip, modes=20), [])
+        self.assertEqual(lfr.cascade(case, waves, 100.0 * threshold, *window, chip, modes=20), [])
+        self.assertEqual(lfr.hinged_cascade(case, waves, 100.0 * threshold, *window, chip, modes=20), [])
 
     def test_bad_input_is_named(self):
         script = os.path.join(TOOLS, "solitary_wave_envelope.py")

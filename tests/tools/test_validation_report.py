@@ -171,12 +171,13 @@ class ValidationReport(SyntheticRuns):
         for r in rows:
             first = float(r[5].split(" ")[0])
             self.assertLess(abs(first - float(r[1])), 0.5, r)
+            self.assertEqual(r[8].split(", ")[0], r[5].split(", ")[0], r)  # the hinged floe's first break too
 
     def test_linear_theory_of_the_solitary_waves_beside_the_runs(self):
-        # Each floe hogs most near its middle under the crest (the paper: "upward bending in the
-        # middle part under the solitary wave crest"), more for a higher wave; it breaks first
-        # before the crest reaches it, within the floe's middle half, and the cascade's first piece
-        # begins at the first break or up-wave of it.
+        # Each intact floe hogs most near its middle under the crest (the paper: "upward bending
+        # in the middle part under the solitary wave crest"), more for a higher wave; it breaks
+        # first within its middle half, before the crest has passed its middle (t - t_c < 1), and
+        # the cascade's first piece ends at the first break or up-wave of it.
         self.assertNotIn("by linear theory (Fig. 19)", self.text)  # FAST
         rows = section(full_report(), "Solitary waves by linear theory (Fig. 19)")
         self.assertEqual([r[0] for r in rows], ["0.15", "0.225", "0.3"], rows)
@@ -188,12 +189,14 @@ class ValidationReport(SyntheticRuns):
             x, tau = r[4].split(" ")
             self.assertTrue(0.94 < float(x) < 2.81 and float(tau.strip("()")) < 1.0, r)
             self.assertLessEqual(float(r[6]), float(x) + 1e-9, r)
-            self.assertLess(float(r[10]), 1.0, r)  # the linear crest disperses over the floe
+            hinged = r[10].split(", ")
+            self.assertEqual(hinged[0], r[4], r)  # the same first break, before any hinge
+            self.assertLess(float(r[11]), 1.0, r)  # the linear crest disperses over the floe
         # The synthetic H = 0.3 D run: its first plastic strain at 0.6 m = 1.5 D (the step before
         # the yield), at t = 3.5 s = 17.33 sqrt(D/g), 1.71 before its crest reached the edge.
-        self.assertEqual(rows[2][11], "1.500 (-1.71)")
-        self.assertEqual(rows[2][12], "1.25")
-        self.assertEqual(rows[0][11:], ["-", "-"])
+        self.assertEqual(rows[2][12], "1.500 (-1.71), D/80")
+        self.assertEqual(rows[2][13], "1.25")
+        self.assertEqual(rows[0][12:], ["-", "-"])
 
     def test_frozen_force_pairs_beside_the_papers(self):
         os.makedirs(os.path.join(self.runs, "case_a_no_treatment"))
