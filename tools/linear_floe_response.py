@@ -120,6 +120,20 @@ class PlateResponse:
             top[better] = kappa[i, columns][better] < 0.0
         return best, when, top
 
+    def first_over(self, threshold, tau_from, tau_to, where):
+        """When and where the surface tension first reaches `threshold` [Pa] at the samples
+        `where` (a mask over x), for tau in [tau_from, tau_to] [s]: (tau, x along the piece) or
+        None."""
+        if not where.any():
+            return None
+        for chunk, kappa in self.curvature_in_time(tau_from, tau_to):
+            stress = self.stress_per_curvature * np.abs(kappa) * where
+            over = np.nonzero(stress.max(axis=1) >= threshold)[0]
+            if len(over):
+                j = over[0]
+                return float(chunk[j]), float(self.x[int(np.argmax(stress[j]))])
+        return None
+
 
 def first_exceedance(case, spectrum, start, length, threshold, tau_from, tau_to, margin, samples=201,
                      modes=40):
@@ -127,16 +141,8 @@ def first_exceedance(case, spectrum, start, length, threshold, tau_from, tau_to,
     first reaches `threshold` [Pa] of surface tension farther than `margin` [m] from its ends,
     for tau in [tau_from, tau_to] [s]: (tau, x along the whole floe) or None."""
     resp = PlateResponse(case, spectrum, start, length, samples, modes)
-    inner = (resp.x >= margin) & (resp.x <= length - margin)
-    if not inner.any():
-        return None
-    for chunk, kappa in resp.curvature_in_time(tau_from, tau_to):
-        stress = resp.stress_per_curvature * np.abs(kappa) * inner
-        hit = np.nonzero(stress.max(axis=1) >= threshold)[0]
-        if len(hit):
-            j = hit[0]
-            return float(chunk[j]), float(start + resp.x[int(np.argmax(stress[j]))])
-    return None
+    hit = resp.first_over(threshold, tau_from, tau_to, (resp.x >= margin) & (resp.x <= length - margin))
+    return None if hit is None else (hit[0], start + hit[1])
 
 
 def cascade(case, spectrum, threshold, tau_from, tau_to, margin, most=24, modes=40):
@@ -181,14 +187,7 @@ def hinged_cascade(case, spectrum, threshold, tau_from, tau_to, margin, most=24,
         inner = (resp.x >= margin) & (resp.x <= case["L"] - margin)
         for _, x in breaks:
             inner &= np.abs(resp.x - x) >= margin
-        hit = None
-        for chunk, kappa in resp.curvature_in_time(t0, tau_to):
-            stress = resp.stress_per_curvature * np.abs(kappa) * inner
-            over = np.nonzero(stress.max(axis=1) >= threshold)[0]
-            if len(over):
-                j = over[0]
-                hit = (float(chunk[j]), float(resp.x[int(np.argmax(stress[j]))]))
-                break
+        hit = resp.first_over(threshold, t0, tau_to, inner)
         if hit is None:
             return breaks
         if len(breaks) == most:
