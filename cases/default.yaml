@@ -31,7 +31,7 @@ fluid:
     type: solitary          # Goring piston
     height: 0.06            # m, H = 0.3 D
     start_time: 0.3         # s: the floe settles first
-  probes: [0.8, 1.5]        # m from the paddle
+  probes: [0.8, 2.6]        # m from the paddle: the wave before the floe and behind it
 ice:
   model: elastoplastic
   material:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace floe::config {
@@ -30,6 +31,25 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     }
   }
   return row[b.size()];
+}
+// yaml-cpp keeps every pair of a mapping and answers node[key] with the first: a key given twice
+// would be read silently from its first line.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (node.IsSequence())
+    for (std::size_t i = 0; i < node.size(); ++i)
+      refuse_duplicate_keys(node[i], file, path + "[" + std::to_string(i) + "]");
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node) {
+    const std::string k = kv.first.Scalar();
+    const std::string full = path.empty() ? k : path + "." + k;
+    const int line = kv.first.Mark().line + 1;
+    const auto [it, fresh] = first_line.emplace(k, line);
+    if (!fresh)
+      throw CaseError(file + ": line " + std::to_string(line) + ": " + full + ": given twice (first on line " +
+                      std::to_string(it->second) + "); expected each key once");
+    refuse_duplicate_keys(kv.second, file, full);
+  }
 }
 }  // namespace
 
@@ -68,6 +88,7 @@ Section Section::parse_text(const std::string& text, const std::string& file_lab
   if (!root.IsMap())
     throw CaseError(file_label + ": the case file is " + node_kind(root) +
                     "; expected a YAML mapping of case sections (run:, fluid:, ice:, ...)");
+  refuse_duplicate_keys(root, file_label, "");
   return Section(root, file_label);
 }
 
@@ -86,6 +107,7 @@ Section Section::parse_file(const std::string& file) {
   if (!root.IsMap())
     throw CaseError(file + ": the case file is " + node_kind(root) +
                     "; expected a YAML mapping of case sections (run:, fluid:, ice:, ...)");
+  refuse_duplicate_keys(root, file, "");
   return Section(root, file);
 }
 
@@ -110,7 +132,7 @@ bool Section::has(const std::string& key) const {
 
 Section Section::child(const std::string& key) const {
   const YAML::Node n = get(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "missing; expected a mapping");
+  if (!n.IsDefined() || n.IsNull()) fail_missing(key, "a mapping");
   if (!n.IsMap()) fail(key, "is " + node_kind(n) + "; expected a mapping");
   return Section(n, state_, key_path(key));
 }
@@ -137,41 +159,87 @@ std::vector<Section> Section::list(const std::string& key) const {
   return out;
 }
 
-double Section::number(const std::string& key) const {
+namespace {
+struct UnitKind {
+  Quantity quantity;
+  const char* name;   // "a length"
+  const char* units;  // how a value may be written, for the message
+};
+
+UnitKind kind_of(Quantity q) {
+  switch (q) {
+    case Quantity::length: return {q, "a length", "a number in m, or with one of m, D"};
+    case Quantity::time: return {q, "a time", "a number in s, or with one of s, sqrt(D/g)"};
+    case Quantity::stress: return {q, "a stress", "a number in Pa, or with one of Pa, kPa, MPa, GPa"};
+    case Quantity::density: return {q, "a density", "a number in kg/m^3, or with kg/m^3"};
+    case Quantity::speed: return {q, "a speed", "a number in m/s, or with m/s"};
+    case Quantity::frequency: return {q, "a frequency or rate", "a number in Hz (1/s), with no unit"};
+    case Quantity::acceleration: return {q, "an acceleration", "a number in m/s^2, with no unit"};
+    case Quantity::ratio: return {q, "a pure number", "a number with no unit"};
+    case Quantity::any: break;
+  }
+  return {q, "a number", "a number with no unit or one of m, s, Pa, kPa, MPa, GPa, kg/m^3, m/s, D, sqrt(D/g)"};
+}
+}  // namespace
+
+void Section::fail_missing(const std::string& key, const std::string& what) const {
+  std::string hint;
+  if (node_.IsMap()) {
+    std::vector<std::string> present;
+    for (const auto& kv : node_)
+      if (kv.first.IsScalar() && kv.first.Scalar() != key) present.push_back(kv.first.Scalar());
+    const std::string near = did_you_mean(key, present);
+    if (!near.empty()) hint = " (the section has '" + near + "': a misspelling of '" + key + "'?)";
+  }
+  fail(key, "missing; expected " + what + hint);
+}
+
+double Section::number(const std::string& key, Quantity q) const {
   const YAML::Node n = get(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "missing; expected a number");
-  if (!n.IsScalar()) fail(key, "is " + node_kind(n) + "; expected a number");
+  if (!n.IsDefined() || n.IsNull()) fail_missing(key, kind_of(q).name);
+  if (!n.IsScalar()) fail(key, "is " + node_kind(n) + "; expected " + kind_of(q).name);
   double v = 0.0;
   try {
     v = n.as<double>();
   } catch (const YAML::Exception&) {
-    v = with_unit(n.Scalar(), key);
+    v = with_unit(n.Scalar(), key, q);
   }
   if (!std::isfinite(v)) fail(key, "is not finite; expected a finite number");
   return v;
 }
 
-double Section::with_unit(const std::string& text, const std::string& key) const {
+double Section::with_unit(const std::string& text, const std::string& key, Quantity q) const {
   std::size_t used = 0;
   double v = 0.0;
+  const UnitKind want = kind_of(q);
   try {
     v = std::stod(text, &used);
   } catch (const std::exception&) {
-    fail(key, "is '" + text + "'; expected a number");
+    fail(key, "is '" + text + "'; expected " + want.name + ": " + want.units);
   }
   std::string unit = text.substr(used);
   unit.erase(0, unit.find_first_not_of(' '));
   unit.erase(unit.find_last_not_of(' ') + 1);
-  if (unit == "m" || unit == "s" || unit == "Pa" || unit == "kg/m^3" || unit == "m/s") return v;
-  if (unit == "kPa") return v * 1e3;
-  if (unit == "MPa") return v * 1e6;
-  if (unit == "GPa") return v * 1e9;
-  if (unit == "D" || unit == "sqrt(D/g)") {
-    if (!(state_->depth > 0.0))
-      fail(key, "is '" + text + "', in units of the depth D, but the case has no units: {D: <depth in m>}");
-    return unit == "D" ? v * state_->depth : v * std::sqrt(state_->depth / state_->gravity);
-  }
-  fail(key, "is '" + text + "'; expected a number with no unit or one of m, s, Pa, kPa, MPa, GPa, D, sqrt(D/g)");
+  struct Unit {
+    const char* text;
+    Quantity quantity;
+    double factor;  // 0: the depth D's own scale
+  };
+  static const Unit kUnits[] = {{"m", Quantity::length, 1.0},       {"D", Quantity::length, 0.0},
+                                {"s", Quantity::time, 1.0},         {"sqrt(D/g)", Quantity::time, 0.0},
+                                {"Pa", Quantity::stress, 1.0},      {"kPa", Quantity::stress, 1e3},
+                                {"MPa", Quantity::stress, 1e6},     {"GPa", Quantity::stress, 1e9},
+                                {"kg/m^3", Quantity::density, 1.0}, {"m/s", Quantity::speed, 1.0}};
+  const Unit* found = nullptr;
+  for (const Unit& u : kUnits)
+    if (unit == u.text) found = &u;
+  if (!found) fail(key, "is '" + text + "'; expected " + want.name + ": " + want.units);
+  if (q != Quantity::any && found->quantity != q)
+    fail(key, "is '" + text + "', " + kind_of(found->quantity).name + "; expected " + want.name + ": " + want.units);
+  if (found->factor > 0.0) return v * found->factor;
+  if (!(state_->depth > 0.0))
+    fail(key, "is '" + text + "', in units of the depth D, but the case has no units: {D: <depth in m>}");
+  return found->quantity == Quantity::length ? v * state_->depth : v * std::sqrt(state_->depth / state_->gravity);
 }
 
 void Section::read_units() {
@@ -180,34 +248,34 @@ void Section::read_units() {
   if (!u.IsDefined() || u.IsNull()) return;
   Section units(u, state_, "units");
   state_->read.insert("units");
-  state_->depth = units.positive("D");
-  state_->gravity = units.positive("g", 9.81);
+  state_->depth = units.positive("D", Quantity::length);
+  state_->gravity = units.positive("g", 9.81, Quantity::acceleration);
 }
 
-double Section::number(const std::string& key, double fallback) const {
+double Section::number(const std::string& key, double fallback, Quantity q) const {
   if (!has(key)) {
     state_->read.insert(key_path(key));
     return fallback;
   }
-  return number(key);
+  return number(key, q);
 }
 
-double Section::positive(const std::string& key) const {
-  const double v = number(key);
+double Section::positive(const std::string& key, Quantity q) const {
+  const double v = number(key, q);
   if (!(v > 0.0)) fail(key, "is " + std::to_string(v) + "; expected a positive number");
   return v;
 }
 
-double Section::positive(const std::string& key, double fallback) const {
+double Section::positive(const std::string& key, double fallback, Quantity q) const {
   if (!has(key)) {
     state_->read.insert(key_path(key));
     return fallback;
   }
-  return positive(key);
+  return positive(key, q);
 }
 
-double Section::non_negative(const std::string& key, double fallback) const {
-  const double v = number(key, fallback);
+double Section::non_negative(const std::string& key, double fallback, Quantity q) const {
+  const double v = number(key, fallback, q);
   if (v < 0.0) fail(key, "is " + std::to_string(v) + "; expected zero or a positive number");
   return v;
 }
@@ -240,7 +308,7 @@ bool Section::flag(const std::string& key, bool fallback) const {
 
 std::string Section::text(const std::string& key) const {
   const YAML::Node n = get(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "missing; expected a text value");
+  if (!n.IsDefined() || n.IsNull()) fail_missing(key, "a text value");
   if (!n.IsScalar()) fail(key, "is " + node_kind(n) + "; expected a text value");
   return n.Scalar();
 }
@@ -264,29 +332,30 @@ std::string Section::choice(const std::string& key, const std::vector<std::strin
                 (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
 
-std::vector<double> Section::numbers(const std::string& key) const {
+std::vector<double> Section::numbers(const std::string& key, Quantity q) const {
   const YAML::Node n = get(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "missing; expected a list of numbers");
-  if (!n.IsSequence()) fail(key, "is " + node_kind(n) + "; expected a list of numbers");
+  const std::string what = std::string("a list of numbers, each ") + kind_of(q).name;
+  if (!n.IsDefined() || n.IsNull()) fail_missing(key, what);
+  if (!n.IsSequence()) fail(key, "is " + node_kind(n) + "; expected " + what);
   std::vector<double> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsScalar()) fail(key, "item " + std::to_string(i) + " is " + node_kind(n[i]) + "; expected a number");
+    if (!n[i].IsScalar()) fail(key, "item " + std::to_string(i) + " is " + node_kind(n[i]) + "; expected " + kind_of(q).name);
     try {
       out.push_back(n[i].as<double>());
     } catch (const YAML::Exception&) {
-      out.push_back(with_unit(n[i].Scalar(), key + "[" + std::to_string(i) + "]"));
+      out.push_back(with_unit(n[i].Scalar(), key + "[" + std::to_string(i) + "]", q));
     }
     if (!std::isfinite(out.back())) fail(key, "item " + std::to_string(i) + " is not finite");
   }
   return out;
 }
 
-std::vector<double> Section::numbers(const std::string& key, std::vector<double> fallback) const {
+std::vector<double> Section::numbers(const std::string& key, std::vector<double> fallback, Quantity q) const {
   if (!has(key)) {
     state_->read.insert(key_path(key));
     return fallback;
   }
-  return numbers(key);
+  return numbers(key, q);
 }
 
 void Section::finish_node(const YAML::Node& node, const std::string& path) const {

@@ -12,6 +12,8 @@
 
 namespace floe::coordinator {
 
+using Q = config::Quantity;
+
 std::string case_hash(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : text) {
@@ -55,9 +57,10 @@ ServiceSettings read_service_checked(const config::Section& services, const std:
 RunSettings read_run(const config::Section& root) {
   RunSettings r;
   const config::Section run = root.child("run");
-  r.name = run.text("name", "case");
-  r.t_end_s = run.positive("t_end");
-  r.output_interval_s = run.positive("output_interval", r.t_end_s / 10.0);
+  // A case without a name is named after its file, so that two such cases do not share out/NAME/.
+  r.name = run.text("name", std::filesystem::path(root.file()).stem().string());
+  r.t_end_s = run.positive("t_end", Q::time);
+  r.output_interval_s = run.positive("output_interval", r.t_end_s / 10.0, Q::time);
   const std::string sched = run.choice(
       "schedule", {"serial_frozen_force", "per_substep_force", "concurrent", "subiterated"}, "serial_frozen_force");
   r.schedule = sched == "per_substep_force" ? ScheduleKind::per_substep_force
@@ -66,7 +69,7 @@ RunSettings read_run(const config::Section& root) {
                                             : ScheduleKind::serial_frozen_force;
   r.subiterations = run.integer("subiterations", 10);
   if (r.subiterations < 1) run.fail("subiterations", "expected a positive integer");
-  r.subiteration_tolerance = run.positive("subiteration_tolerance", 1e-3);
+  r.subiteration_tolerance = run.positive("subiteration_tolerance", 1e-3, Q::ratio);
   r.checkpoint_every = run.integer("checkpoint_every", 0);
   if (r.checkpoint_every < 0) run.fail("checkpoint_every", "expected 0 (off) or a positive number of macro steps");
   r.keep_checkpoints_every = run.integer("keep_checkpoints_every", 0);
@@ -76,14 +79,14 @@ RunSettings read_run(const config::Section& root) {
                                            std::to_string(r.checkpoint_every) + ")");
   r.max_substeps = run.integer("max_substeps", 1000);
   if (r.max_substeps < 1) run.fail("max_substeps", "expected a positive integer");
-  r.frozen_force_crossings = run.non_negative("frozen_force_crossings", r.frozen_force_crossings);
+  r.frozen_force_crossings = run.non_negative("frozen_force_crossings", r.frozen_force_crossings, Q::ratio);
   r.ice_only_substeps = run.integer("ice_only_substeps", 20);
   if (r.ice_only_substeps < 1) run.fail("ice_only_substeps", "expected a positive integer");
-  r.depth_m = run.non_negative("depth", root.depth_unit());  // default: units.D
+  r.depth_m = run.non_negative("depth", root.depth_unit(), Q::length);  // default: units.D
   r.gravity = root.gravity_unit();
-  r.stop_after_fracture_s = run.non_negative("stop_after_fracture", 0.0);
-  r.stop_after_crack_s = run.non_negative("stop_after_crack", 0.0);
-  r.stop_at_plastic_strain = run.non_negative("stop_at_plastic_strain", 0.0);
+  r.stop_after_fracture_s = run.non_negative("stop_after_fracture", 0.0, Q::time);
+  r.stop_after_crack_s = run.non_negative("stop_after_crack", 0.0, Q::time);
+  r.stop_at_plastic_strain = run.non_negative("stop_at_plastic_strain", 0.0, Q::ratio);
   const long hb = run.integer("heartbeat_ms", 500);
   const long to = run.integer("timeout_ms", 5000);
   if (hb < 10) run.fail("heartbeat_ms", "expected at least 10 ms");
@@ -141,6 +144,20 @@ void check_run_security(const config::Section& root, const Case& c) {
                              "or run.security.curve: true (authenticated and encrypted), or run.allow_remote: true on a "
                              "trusted network");
   }
+}
+
+// The nondimensional outputs (t_nd, x / D) are in units of the depth the run states (run.depth,
+// else units.D): it must be the water's.
+void check_depth_unit(const config::Section& root, const fluid::FluidConfig& f, const RunSettings& r) {
+  if (!(r.depth_m > 0.0) || std::abs(r.depth_m - f.depth) <= 1e-9 * f.depth) return;
+  char buf[300];
+  std::snprintf(buf, sizeof buf,
+                "is %g m, but fluid.water.depth is %g m; expected the water depth (t_nd, x / D and the summary's "
+                "nondimensional values are in units of it)",
+                r.depth_m, f.depth);
+  const config::Section run = root.child("run");
+  if (run.has("depth")) run.fail("depth", buf);
+  root.child("units").fail("D", buf);
 }
 
 // Cross-section checks: the floe must lie in the tank, and the run must be reachable with
@@ -206,6 +223,7 @@ Case from_root(config::Section root, std::string text, const std::string& label)
   if (c.has_ice) ice = ice_service::config_from_case(root);
   else root.optional_child("ice");
   root.finish();
+  if (fluid) check_depth_unit(root, *fluid, c.run);
   check_run_security(root, c);
   if (ice) check_fluid_and_ice(root, fluid ? &*fluid : nullptr, *ice, c.run);
   c.text = std::move(text);

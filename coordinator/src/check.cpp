@@ -21,6 +21,18 @@ namespace floe::coordinator {
 
 namespace {
 
+// A probe under the floe reads the water's top beneath the ice, not a wave's elevation.
+void warn_probes_under_floe(const Case& c, std::ostream& out) {
+  const config::Section root = config::Section::parse_text(c.text, c.file);
+  const fluid::FluidConfig fc = fluid_service::config_from_case(root);
+  const ice::IceConfig ic = ice_service::config_from_case(root);
+  const double x0 = ic.floe.left_edge, x1 = x0 + ic.floe.length;
+  for (std::size_t k = 0; k < fc.probes.size(); ++k)
+    if (fc.probes[k] > x0 && fc.probes[k] < x1)
+      out << "  note          fluid.probes[" << k << "] at x = " << fc.probes[k] << " m lies under the floe (x = " << x0
+          << " to " << x1 << " m): it reads the water's top beneath the ice, not the open water's elevation\n";
+}
+
 // A regular wave on a floe: the thin-beam estimate of its bending against its strength, so a
 // user sees before a long run whether the wave should break it (docs/ice-model.md).
 void print_beam_estimate(const Case& c, std::ostream& out) {
@@ -100,8 +112,8 @@ int check_case(const std::string& file, const std::vector<std::string>& override
     if (fluid) out << "  dt_f bound    " << s.fluid.dt_bound() << " s (Eq. 15, at t = 0)\n";
     if (const double ffb = frozen_force_bound(s, peers, c.run); ffb > 0.0)
       out << "  frozen force  n dt_I <= " << ffb << " s (" << c.run.frozen_force_crossings << " x th / q_I)\n";
-    out << "  n             " << choice.n << (ice && fluid ? " ice sub-steps per fluid step" : "") << "\n";
-    out << "  dt_f          " << choice.dt_fluid << " s\n";
+    if (ice && fluid) out << "  n             " << choice.n << " ice sub-steps per fluid step\n";
+    out << (fluid ? "  dt_f          " : "  macro step    ") << choice.dt_fluid << " s\n";
     if (ice && fluid) {
       const auto fc = fluid_service::config_from_case(config::Section::parse_text(c.text, c.file));
       const double alpha = fc.interface_alpha();
@@ -119,10 +131,13 @@ int check_case(const std::string& file, const std::vector<std::string>& override
                "                the floe's top grow at the fluid's step until the run fails; set\n"
                "                fluid.ice_interface.alpha: 0.2 (docs/coupling.md, \"A droplet on the floe needs 0.2\")\n";
     }
-    if (ice && fluid) print_beam_estimate(c, out);
+    if (ice && fluid) {
+      warn_probes_under_floe(c, out);
+      print_beam_estimate(c, out);
+    }
     out << "  t_end         " << c.run.t_end_s << " s";
     if (c.run.depth_m > 0) out << " (" << c.run.t_end_s / c.run.time_unit_s() << " sqrt(D/g))";
-    out << "\n  macro steps   about " << std::ceil(steps) << " (the fluid bound changes with the flow)\n";
+    out << "\n  macro steps   about " << std::ceil(steps) << (fluid ? " (the fluid bound changes with the flow)" : "") << "\n";
     // Cost model: particle-steps per second on this project's 2-core VM, measured in the reduced
     // paper runs at D/80 (133,200 fluid particles: 69 ms per macro step in-process, the run alone
     // on the machine; 1,200 ice particles: 3.1e6 particle sub-steps per second; docs/validation-notes.md).

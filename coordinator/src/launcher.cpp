@@ -1,6 +1,8 @@
 #include "floe/coordinator/launcher.hpp"
 
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -34,7 +36,7 @@ ChildProcess::ChildProcess(std::vector<std::string> argv) : argv_(std::move(argv
     // in-process run takes 7.5 s. A user's own OMP_WAIT_POLICY or GOMP_SPINCOUNT wins.
     if (!std::getenv("OMP_WAIT_POLICY")) setenv("GOMP_SPINCOUNT", "20000", 0);
     execvp(args[0], args.data());
-    std::fprintf(stderr, "floecoupler: cannot execute %s\n", args[0]);
+    std::fprintf(stderr, "floecoupler: cannot execute %s: %s\n", args[0], std::strerror(errno));
     _exit(127);
   }
 }

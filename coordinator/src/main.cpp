@@ -20,9 +20,11 @@ const char* kUsage =
     "usage:\n"
     "  floecoupler run CASE.yaml [--out DIR] [--set KEY=VALUE]... [--record TRACE] [--in-process]\n"
     "                  [--stop-after STEPS] [--no-progress] [--no-plots]\n"
-    "  floecoupler run --resume DIR [--set KEY=VALUE]... [--in-process]\n"
+    "  floecoupler run --resume DIR [--set KEY=VALUE]... [--in-process] [--stop-after STEPS] [--no-progress]\n"
+    "                  [--no-plots]\n"
     "  floecoupler check CASE.yaml [--set KEY=VALUE]...\n"
     "  floecoupler sweep CASE.yaml [--from R] [--to R] [--step 0.0025] [--strain 0.1]  # minimum breaking H\n"
+    "                  [--out DIR] [--set KEY=VALUE]... [--in-process]\n"
     "  floecoupler trace info|dump TRACE\n"
     "  floecoupler keygen DIR                          # CURVE key pair: DIR/public.key, DIR/secret.key\n";
 const char* kUsageReplay = floe::coordinator::kReplayUsage;
@@ -94,6 +96,7 @@ int command_check(const std::vector<std::string>& args) {
     std::string v;
     if (args[k] == "--set") {
       if (!take_value(args, k, v)) return usage_error("check: --set needs KEY=VALUE");
+      if (v.find('=') == std::string::npos) return usage_error("check: --set " + v + ": expected KEY=VALUE");
       overrides.push_back(v);
     } else if (args[k].rfind("--", 0) == 0) {
       return usage_error("check: unknown option " + args[k]);
@@ -123,6 +126,10 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = args[0];
   args.erase(args.begin());
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << kUsage << kUsageReplay;
+    return exit_done;
+  }
   if (cmd == "run") return command_run(args);
   if (cmd == "check") return command_check(args);
   if (cmd == "sweep") return sweep_command(args);

@@ -175,6 +175,7 @@ class Run {
   std::string ended_by_;  // the run.stop_* key that ended the run before t_end, if one did
   double next_output_s_ = 0.0;
   std::string last_checkpoint_ = "none";
+  bool resumed_ = false;  // --resume: the checkpoint is restored (before that, the folder is left alone)
   double handler_seconds_ = 0.0;  // snapshots and checkpoints: the services' work, not messaging
   // The wall of the macro-step loop and the solvers' own step time within it, so that the cost
   // of a mode can be told from its set-up.
@@ -227,8 +228,25 @@ void Run::start_peers() {
     if (case_.has_fluid) launch(floe::v1::FLUID, case_.run.fluid_service, "fluid_service");
     if (case_.has_ice) launch(floe::v1::ICE, case_.run.ice_service, "ice_service");
     const std::string run_id = case_.run.name + "-" + case_.hash.substr(0, 8);
-    hellos_ = bus_->accept(roles, case_.hash, case_.text, run_id,
-                           Clock::now() + std::chrono::milliseconds(std::max<std::uint32_t>(30000, case_.run.timeout_ms)));
+    // The handshake in slices, so that a service that could not start or died at once is
+    // reported when it ends, not at the deadline.
+    const auto deadline = Clock::now() + std::chrono::milliseconds(std::max<std::uint32_t>(30000, case_.run.timeout_ms));
+    for (;;) {
+      try {
+        hellos_ = bus_->accept(roles, case_.hash, case_.text, run_id,
+                               std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
+        break;
+      } catch (const bus::Timeout&) {
+        if (Clock::now() >= deadline) throw;
+      }
+      for (auto& child : children_)
+        if (const int status = child.exit_status(); status >= 0)
+          throw bus::BusError("the service " + child.describe() + " ended with exit status " + std::to_string(status) +
+                              " before it connected" +
+                              (status == 127 ? " (127: it could not be executed; expected the build's bin/ folder "
+                                               "beside floecoupler, the program on PATH, or run.services.ROLE.command)"
+                                             : ""));
+    }
     const auto reply_timeout = std::chrono::milliseconds(case_.run.reply_timeout_ms);
     if (case_.has_fluid) fluid_ = std::make_unique<BusPeer>(*bus_, floe::v1::FLUID, reply_timeout);
     if (case_.has_ice) ice_ = std::make_unique<BusPeer>(*bus_, floe::v1::ICE, reply_timeout);
@@ -370,14 +388,32 @@ void Run::checkpoint() {
 }
 
 void Run::resume_from(const fs::path& folder) {
-  const CoordinatorCheckpoint c = load_coordinator_checkpoint(folder / "coordinator.bin");
+  // A checkpoint that cannot be read, or that the case (with its --set values) does not fit, is
+  // bad input: the folder stays as it was (execute()).
+  const auto refused = [&](const std::string& why) {
+    return config::CaseError(folder.string() + ": cannot resume from this checkpoint: " + why +
+                             "; expected a checkpoint of this case (a --set that changes dx, the tank, the water or "
+                             "the floe changes the particles it holds)");
+  };
+  CoordinatorCheckpoint c;
+  try {
+    c = load_coordinator_checkpoint(folder / "coordinator.bin");
+  } catch (const std::runtime_error& e) {
+    throw refused(e.what());
+  }
   for (Peer* p : {peers_.fluid, peers_.ice}) {
     if (!p) continue;
     Envelope req;
     req.mutable_header()->set_macro_step(c.state.macro_step);
     req.mutable_header()->set_sim_time(c.state.time_s);
     req.mutable_checkpoint_restore()->set_path(fs::absolute(folder / (p->name() + ".bin")).string());
-    Envelope rep = p->request(req);
+    Envelope rep;
+    try {
+      rep = p->request(req);
+    } catch (const bus::RemoteError& e) {
+      if (e.code() == floe::v1::NUMERICAL_FAILURE) throw;
+      throw refused(e.what());
+    }
     if (!rep.has_checkpoint_restored())
       throw bus::BusError(p->name() + " service answered " + std::string(bus::body_name(rep)) + " to a checkpoint_restore");
   }
@@ -625,10 +661,9 @@ int Run::execute() {
   try {
     start_peers();
     if (!opt_.resume_dir.empty()) {
-      const fs::path folder = latest_checkpoint(out_);
-      if (folder.empty())
-        throw config::CaseError(out_.string() + ": no checkpoint/latest in this folder; expected a run folder with a checkpoint");
-      resume_from(folder);
+      resume_from(latest_checkpoint(out_));  // run_case made sure there is one
+      resumed_ = true;
+      write_file_atomically(out_ / "case.yaml", case_.text);  // with this resume's --set values
       collect_diagnostic_names();
       map_checkpoint_columns();
       if (peers_.ice) write_fracture_events(breakup_.events(), true);  // the checkpoint's; later ones are found again
@@ -698,6 +733,13 @@ int Run::execute() {
     failure = Failure{exit_service_failed, std::string(e.what()) + " " + where()};
   }
   progress.finish();
+  if (failure && !opt_.resume_dir.empty() && !resumed_) {
+    // Nothing of the folder was touched yet: keep its summary, time series and case as they were.
+    stop_services("coordinator stopping after a failure");
+    std::cerr << "floecoupler: " << failure->message << "; " << fs::absolute(out_).string()
+              << " is as it was (latest checkpoint: " << latest_checkpoint(out_).string() << ")\n";
+    return failure->code;
+  }
   try {
     series_->write_hdf5();
   } catch (const std::exception& e) {
@@ -765,6 +807,9 @@ int run_case(const RunOptions& opt) {
       out = opt.resume_dir;
       if (!fs::exists(out / "case.yaml"))
         throw config::CaseError(out.string() + ": not a run folder (no case.yaml); expected the --out folder of an earlier run");
+      if (latest_checkpoint(out).empty())
+        throw config::CaseError(out.string() + ": no checkpoint/latest in this folder; expected a run folder with a "
+                                "checkpoint (run.checkpoint_every, --stop-after, or a run stopped by Ctrl-C)");
       c = load_case_text(read_text(out / "case.yaml"), (out / "case.yaml").string());
       if (!opt.overrides.empty()) {
         YAML::Node root = YAML::Load(c.text);
@@ -773,12 +818,18 @@ int run_case(const RunOptions& opt) {
         em << root;
         c = load_case_text(std::string(em.c_str()) + "\n", (out / "case.yaml").string());
       }
+      // Its file is the folder's case.yaml now: a case without run.name keeps the folder's name.
+      if (!YAML::Load(c.text)["run"]["name"].IsDefined()) {
+        fs::path folder = fs::absolute(out).lexically_normal();
+        if (folder.filename().empty()) folder = folder.parent_path();  // "DIR/"
+        c.run.name = folder.filename().string();
+      }
     } else {
       c = load_case(opt.case_file, opt.overrides);
       out = opt.out_dir.empty() ? fs::path("out") / c.run.name : opt.out_dir;
     }
     prepare_out_dir(out, !opt.resume_dir.empty());
-    write_file_atomically(out / "case.yaml", c.text);
+    if (opt.resume_dir.empty()) write_file_atomically(out / "case.yaml", c.text);  // a resume's, once restored
   } catch (const config::CaseError& e) {
     std::cerr << "floecoupler: " << e.what() << "\n";
     return exit_bad_input;

@@ -7,6 +7,8 @@
 #include "floe/fluid/wavemaker.hpp"
 
 namespace floe::fluid {
+
+using Q = config::Quantity;
 namespace {
 
 [[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& msg) {
@@ -155,16 +157,16 @@ void validate(const FluidConfig& c, const std::string& file) {
 
 FluidConfig parse_fluid_section(const config::Section& f, const config::Section& root) {
   FluidConfig c;
-  c.dx = f.positive("dx");
-  c.h_over_dx = f.positive("h_over_dx", c.h_over_dx);
-  c.rho0 = f.positive("rho0", c.rho0);
+  c.dx = f.positive("dx", Q::length);
+  c.h_over_dx = f.positive("h_over_dx", c.h_over_dx, Q::ratio);
+  c.rho0 = f.positive("rho0", c.rho0, Q::density);
   if (root.has("gravity") && f.has("gravity"))
     f.fail("gravity", "given both here and at the root; keep one");
-  c.gravity = root.has("gravity") ? root.positive("gravity") : f.positive("gravity", c.gravity);
-  c.delta = f.non_negative("delta", c.delta);
-  c.alpha = f.non_negative("alpha", c.alpha);
-  c.xsph_eps = f.non_negative("xsph_eps", c.xsph_eps);
-  c.cfl = f.number("cfl", c.cfl);
+  c.gravity = root.has("gravity") ? root.positive("gravity", Q::acceleration) : f.positive("gravity", c.gravity, Q::acceleration);
+  c.delta = f.non_negative("delta", c.delta, Q::ratio);
+  c.alpha = f.non_negative("alpha", c.alpha, Q::ratio);
+  c.xsph_eps = f.non_negative("xsph_eps", c.xsph_eps, Q::ratio);
+  c.cfl = f.number("cfl", c.cfl, Q::ratio);
   if (!(c.cfl > 0.0)) f.fail("cfl", "must be > 0 (a zero time step never advances)");
   c.wall_slip = f.choice("wall_slip", {"free_slip", "no_slip"}, "free_slip") == "no_slip"
                     ? WallSlip::no_slip
@@ -173,17 +175,18 @@ FluidConfig parse_fluid_section(const config::Section& f, const config::Section&
                   ? Lattice::hexagonal
                   : Lattice::square;
   c.reorder_interval = static_cast<int>(f.integer("reorder_interval", c.reorder_interval));
-  c.settle_time = f.non_negative("settle_time", 0.0);
+  c.settle_time = f.non_negative("settle_time", 0.0, Q::time);
 
   const auto tank = f.child("tank");
-  c.tank_length = tank.positive("length");
-  c.tank_height = tank.positive("height");
+  c.tank_length = tank.positive("length", Q::length);
+  c.tank_height = tank.positive("height", Q::length);
   const auto water = f.child("water");
-  c.water_x0 = water.non_negative("x0", 0.0);
-  c.water_length = water.positive("length", c.tank_length - c.water_x0);
-  c.depth = water.positive("depth");
+  c.water_x0 = water.non_negative("x0", 0.0, Q::length);
+  c.water_length = water.positive("length", c.tank_length - c.water_x0, Q::length);
+  c.depth = water.positive("depth", Q::length);
   for (const auto& b : water.list("blocks"))
-    c.water_blocks.push_back({b.number("x0"), b.number("y0"), b.number("x1"), b.number("y1")});
+    c.water_blocks.push_back({b.number("x0", Q::length), b.number("y0", Q::length), b.number("x1", Q::length),
+                              b.number("y1", Q::length)});
 
   if (auto w = f.optional_child("wavemaker")) {
     auto& m = c.wavemaker;
@@ -193,48 +196,48 @@ FluidConfig parse_fluid_section(const config::Section& f, const config::Section&
              : type == "solitary" ? WavemakerType::solitary
              : type == "focused"  ? WavemakerType::focused
                                   : WavemakerType::none;
-    m.start_time = w->non_negative("start_time", 0.0);
+    m.start_time = w->non_negative("start_time", 0.0, Q::time);
     if (m.type == WavemakerType::regular) {
-      m.height = w->positive("height");
-      m.period = w->positive("period");
-      m.ramp_periods = w->non_negative("ramp_periods", m.ramp_periods);
+      m.height = w->positive("height", Q::length);
+      m.period = w->positive("period", Q::time);
+      m.ramp_periods = w->non_negative("ramp_periods", m.ramp_periods, Q::ratio);
       m.second_order = w->flag("second_order", false);
       if (w->has("second_order_stroke") || w->has("second_order_phase_deg")) {
         if (!m.second_order)
           w->fail(w->has("second_order_stroke") ? "second_order_stroke" : "second_order_phase_deg",
                   "needs second_order: true (a measured 2-omega stroke replaces Madsen's)");
-        if (w->has("second_order_stroke")) m.second_order_stroke = w->positive("second_order_stroke");
-        m.second_order_phase_deg = w->number("second_order_phase_deg", 0.0);
+        if (w->has("second_order_stroke")) m.second_order_stroke = w->positive("second_order_stroke", Q::length);
+        m.second_order_phase_deg = w->number("second_order_phase_deg", 0.0, Q::ratio);
         if (!(std::abs(m.second_order_phase_deg) <= 360.0))
           w->fail("second_order_phase_deg", "must lie in [-360, 360] degrees, got " + num(m.second_order_phase_deg));
       }
     } else if (m.type == WavemakerType::solitary) {
-      m.height = w->positive("height");
-      m.tanh_start = w->positive("tanh_start", m.tanh_start);
+      m.height = w->positive("height", Q::length);
+      m.tanh_start = w->positive("tanh_start", m.tanh_start, Q::ratio);
     } else if (m.type == WavemakerType::focused) {
-      m.amplitude = w->positive("amplitude");
-      m.x_focus = w->positive("x_focus");
-      m.t_focus = w->positive("t_focus");
-      m.f_min = w->positive("f_min");
-      m.f_max = w->positive("f_max");
+      m.amplitude = w->positive("amplitude", Q::length);
+      m.x_focus = w->positive("x_focus", Q::length);
+      m.t_focus = w->positive("t_focus", Q::time);
+      m.f_min = w->positive("f_min", Q::frequency);
+      m.f_max = w->positive("f_max", Q::frequency);
       m.components = static_cast<int>(w->integer("components", m.components));
-      m.ramp_periods = w->non_negative("ramp_periods", m.ramp_periods);
+      m.ramp_periods = w->non_negative("ramp_periods", m.ramp_periods, Q::ratio);
     }
   }
   if (auto s = f.optional_child("sponge")) {
-    c.sponge.length = s->non_negative("length", 0.0);
-    c.sponge.strength = s->non_negative("strength", 0.0);
+    c.sponge.length = s->non_negative("length", 0.0, Q::length);
+    c.sponge.strength = s->non_negative("strength", 0.0, Q::frequency);
   }
-  if (f.has("probes")) c.probes = f.numbers("probes");
+  if (f.has("probes")) c.probes = f.numbers("probes", Q::length);
   if (auto ii = f.optional_child("ice_interface")) {
     c.ice_pressure_model =
         ii->choice("pressure_model", {"zhang_eq32", "adami_eq37"}, "zhang_eq32") == "adami_eq37"
             ? coupling::DummyPressureModel::adami_eq37
             : coupling::DummyPressureModel::zhang_eq32;
     c.ice_no_slip = ii->flag("no_slip", true);
-    c.ice_max_distance_ratio = ii->positive("max_distance_ratio", 1.5);
+    c.ice_max_distance_ratio = ii->positive("max_distance_ratio", 1.5, Q::ratio);
     if (ii->has("alpha")) {
-      c.ice_alpha = ii->non_negative("alpha", 0.0);
+      c.ice_alpha = ii->non_negative("alpha", 0.0, Q::ratio);
       if (c.ice_alpha > 1.0)
         ii->fail("alpha", "must lie in [0, 1] (the fluid-ice pairs' Monaghan viscosity), got " + num(c.ice_alpha));
     }
@@ -250,7 +253,7 @@ FluidConfig parse_fluid_section(const config::Section& f, const config::Section&
   const double u_default = c.wavemaker.type == WavemakerType::none
                                ? std::sqrt(2.0 * c.gravity * c.depth)
                                : std::sqrt(c.gravity * (c.depth + wave_h));
-  c.u_max = f.positive("u_max", u_default);
+  c.u_max = f.positive("u_max", u_default, Q::speed);
   validate(c, f.file());
   return c;
 }

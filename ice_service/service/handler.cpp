@@ -297,7 +297,7 @@ floe::v1::Hello hello(const std::string& model) {
 
 ice::IceConfig config_from_case(const config::Section& root) {
   std::optional<double> shared_dx;
-  if (root.has("fluid") && root.child("fluid").has("dx")) shared_dx = root.child("fluid").number("dx");
+  if (root.has("fluid") && root.child("fluid").has("dx")) shared_dx = root.child("fluid").number("dx", config::Quantity::length);
   return ice::parse_ice_section(root.child("ice"), shared_dx);
 }
 

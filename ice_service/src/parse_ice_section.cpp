@@ -5,6 +5,8 @@
 
 namespace floe::ice {
 
+using Q = config::Quantity;
+
 namespace {
 
 std::string num(double v) {
@@ -15,34 +17,34 @@ std::string num(double v) {
 
 Material parse_material(const config::Section& m) {
   Material mat;
-  mat.youngs_modulus = m.positive("youngs_modulus");
-  mat.poisson_ratio = m.number("poisson_ratio", mat.poisson_ratio);
+  mat.youngs_modulus = m.positive("youngs_modulus", Q::stress);
+  mat.poisson_ratio = m.number("poisson_ratio", mat.poisson_ratio, Q::ratio);
   if (!(mat.poisson_ratio < 0.5) || !(mat.poisson_ratio > -1.0))
     m.fail("poisson_ratio", "is " + num(mat.poisson_ratio) +
                                 "; expected -1 < nu < 0.5 (nu = 0.5 makes K infinite; ice is 0.33)");
-  mat.density = m.positive("density", mat.density);
-  mat.flexural_strength = m.number("flexural_strength");
+  mat.density = m.positive("density", mat.density, Q::density);
+  mat.flexural_strength = m.number("flexural_strength", Q::stress);
   if (!(mat.flexural_strength > 0.0))
     m.fail("flexural_strength", "is " + num(mat.flexural_strength) +
                                     "; expected a positive strength in Pa (sea ice: 3e5 to 1e6)");
-  mat.compressive_to_flexural = m.positive("compressive_to_flexural", mat.compressive_to_flexural);
-  mat.friction_angle_deg = m.number("friction_angle_deg", mat.friction_angle_deg);
+  mat.compressive_to_flexural = m.positive("compressive_to_flexural", mat.compressive_to_flexural, Q::ratio);
+  mat.friction_angle_deg = m.number("friction_angle_deg", mat.friction_angle_deg, Q::ratio);
   if (!(mat.friction_angle_deg > 0.0 && mat.friction_angle_deg < 90.0))
     m.fail("friction_angle_deg", "is " + num(mat.friction_angle_deg) +
                                      "; expected an angle strictly between 0 and 90 degrees (ice: 36)");
-  mat.dilatancy_ratio = m.number("dilatancy_ratio", mat.dilatancy_ratio);
+  mat.dilatancy_ratio = m.number("dilatancy_ratio", mat.dilatancy_ratio, Q::ratio);
   if (!(mat.dilatancy_ratio >= 0.0 && mat.dilatancy_ratio <= 1.0))
     m.fail("dilatancy_ratio", "is " + num(mat.dilatancy_ratio) +
                                   "; expected psi/phi in [0, 1] (the paper's model: 1/3)");
-  mat.softening = m.non_negative("softening", mat.softening);
-  mat.residual_ratio = m.number("residual_ratio", mat.residual_ratio);
+  mat.softening = m.non_negative("softening", mat.softening, Q::ratio);
+  mat.residual_ratio = m.number("residual_ratio", mat.residual_ratio, Q::ratio);
   if (!(mat.residual_ratio > 0.0 && mat.residual_ratio <= 1.0))
     m.fail("residual_ratio", "is " + num(mat.residual_ratio) + "; expected c_r/c_0 in (0, 1] (0.02)");
   return mat;
 }
 
 Box parse_box(const config::Section& g) {
-  const std::vector<double> b = g.numbers("box");
+  const std::vector<double> b = g.numbers("box", Q::length);
   if (b.size() != 4 || !(b[2] >= b[0]) || !(b[3] >= b[1]))
     g.fail("box", "has " + std::to_string(b.size()) +
                       " numbers; expected [x0, y0, x1, y1] with x1 >= x0 and y1 >= y0");
@@ -68,17 +70,17 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
                         : IceFormulation::total_lagrangian;
   cfg.material = parse_material(ice.child("material"));
 
-  if (ice.has("dx") || !shared_dx) cfg.dx = ice.positive("dx");
+  if (ice.has("dx") || !shared_dx) cfg.dx = ice.positive("dx", Q::length);
   else cfg.dx = *shared_dx;
-  cfg.h_over_dx = ice.positive("h_over_dx", cfg.h_over_dx);
+  cfg.h_over_dx = ice.positive("h_over_dx", cfg.h_over_dx, Q::ratio);
   if (!(cfg.h_over_dx >= 1.0 && cfg.h_over_dx <= 2.5))
     ice.fail("h_over_dx", "is " + num(cfg.h_over_dx) + "; expected 1.0 to 2.5 (usual: 1.3)");
 
   const config::Section floe = ice.child("floe");
-  cfg.floe.length = floe.positive("length");
-  cfg.floe.thickness = floe.positive("thickness");
-  cfg.floe.left_edge = floe.number("left_edge", 0.0);
-  cfg.floe.bottom = floe.number("bottom", 0.0);
+  cfg.floe.length = floe.positive("length", Q::length);
+  cfg.floe.thickness = floe.positive("thickness", Q::length);
+  cfg.floe.left_edge = floe.number("left_edge", 0.0, Q::length);
+  cfg.floe.bottom = floe.number("bottom", 0.0, Q::length);
   if (cfg.floe.rows(cfg.dx) < 2)
     floe.fail("thickness", "is " + num(cfg.floe.thickness) + " m, fewer than two particles of dx = " +
                                num(cfg.dx) + " m; expected thickness >= 2 dx");
@@ -90,7 +92,7 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
     cfg.material.strength_scale = flexural_strength_scale(cfg.dx, cfg.floe.built_thickness(cfg.dx));
 
   if (auto n = ice.optional_child("numerics")) {
-    cfg.cfl = n->positive("cfl", cfg.cfl);
+    cfg.cfl = n->positive("cfl", cfg.cfl, Q::ratio);
     if (cfg.cfl > 0.3)
       n->fail("cfl", "is " + num(cfg.cfl) + "; expected at most 0.3 (Eq. 14: dt_I <= 0.3 h / q_I)");
     cfg.viscosity_alpha = n->non_negative("viscosity_alpha", cfg.viscosity_alpha);
@@ -128,8 +130,8 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
   cfg.separation = ice.flag("separation", cfg.separation);
   cfg.gravity = ice.flag("gravity", cfg.gravity);
   if (auto d = ice.optional_child("damping")) {
-    cfg.damping = d->non_negative("rate", 0.0);
-    cfg.damping_until = d->non_negative("until", std::numeric_limits<double>::infinity());
+    cfg.damping = d->non_negative("rate", 0.0, Q::frequency);
+    cfg.damping_until = d->non_negative("until", std::numeric_limits<double>::infinity(), Q::time);
   }
 
   for (const config::Section& g : ice.list("groups")) {
@@ -137,8 +139,8 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
     grp.name = g.text("name", "");
     grp.box = parse_box(g);
     if (g.flag("clamp", false)) grp.vx = grp.vy = 0.0;
-    if (g.has("vx")) grp.vx = g.number("vx");
-    if (g.has("vy")) grp.vy = g.number("vy");
+    if (g.has("vx")) grp.vx = g.number("vx", Q::speed);
+    if (g.has("vy")) grp.vy = g.number("vy", Q::speed);
     grp.hold_initial_velocity = g.flag("hold_initial_velocity", false);
     std::tie(grp.fx, grp.fy) = parse_pair(g, "force");
     std::tie(grp.fx_rate, grp.fy_rate) = parse_pair(g, "force_rate");

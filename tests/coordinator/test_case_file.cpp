@@ -22,6 +22,9 @@ std::string error_of(const std::string& text) {
 
 const std::string kFluid =
     "fluid:\n  dx: 0.02\n  tank: {length: 1.0, height: 0.4}\n  water: {length: 1.0, depth: 0.2}\n";
+// Water as deep as the cases' units: {D: 0.4}.
+const std::string kFluidD =
+    "fluid:\n  dx: 0.02\n  tank: {length: 1.0, height: 0.6}\n  water: {length: 1.0, depth: 0.4}\n";
 }  // namespace
 
 TEST(CaseFile, UnknownKeyGetsDidYouMean) {
@@ -33,7 +36,7 @@ TEST(CaseFile, UnknownKeyGetsDidYouMean) {
 TEST(CaseFile, WrongTypeNamesKeyAndExpectation) {
   const std::string e = error_of("run: {t_end: soon}\n" + kFluid);
   EXPECT_NE(e.find("run.t_end"), std::string::npos) << e;
-  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+  EXPECT_NE(e.find("is 'soon'; expected a time"), std::string::npos) << e;
 }
 
 TEST(CaseFile, NegativeTimeRefused) {
@@ -82,12 +85,71 @@ TEST(CaseFile, OverridesApplyAndChangeTheHash) {
 
 TEST(CaseFile, NondimensionalTimeUsesTheCasesOwnUnits) {
   // The outputs' sqrt(D/g) is the one the case's times were written in: units.D and units.g.
-  const auto c = load_case_text("units: {D: 0.4, g: 1.0}\nrun: {t_end: 3 sqrt(D/g)}\n" + kFluid, "c.yaml");
+  const auto c = load_case_text("units: {D: 0.4, g: 1.0}\nrun: {t_end: 3 sqrt(D/g)}\n" + kFluidD, "c.yaml");
   EXPECT_DOUBLE_EQ(c.run.time_unit_s(), std::sqrt(0.4));
   EXPECT_DOUBLE_EQ(c.run.t_end_s / c.run.time_unit_s(), 3.0);
-  const auto earth = load_case_text("units: {D: 0.4}\nrun: {t_end: 1}\n" + kFluid, "e.yaml");
+  const auto earth = load_case_text("units: {D: 0.4}\nrun: {t_end: 1}\n" + kFluidD, "e.yaml");
   EXPECT_DOUBLE_EQ(earth.run.time_unit_s(), std::sqrt(0.4 / 9.81));
   EXPECT_EQ(load_case_text("run: {t_end: 1}\n" + kFluid, "none.yaml").run.time_unit_s(), 0.0);
+}
+
+TEST(CaseFile, AUnitOfTheWrongKindIsRefused) {
+  // A bare number is SI; a written unit must be of the key's kind, and pure numbers take none.
+  const std::string ice = "ice:\n  material: {youngs_modulus: 20 MPa, density: 890, flexural_strength: 30 kPa}\n"
+                          "  floe: {length: 0.3, thickness: 0.04, left_edge: 0.3, bottom: 0.16}\n";
+  EXPECT_NO_THROW(load_case_text("run: {t_end: 1 s}\n" + kFluid + ice, "ok.yaml"));
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = "run: {t_end: 1 s}\n" + kFluid + ice;
+    text.replace(text.find(from), from.size(), to);
+    return error_of(text);
+  };
+  std::string e = with("youngs_modulus: 20 MPa", "youngs_modulus: 20 m");
+  EXPECT_NE(e.find("ice.material.youngs_modulus: is '20 m', a length; expected a stress"), std::string::npos) << e;
+  e = with("left_edge: 0.3", "left_edge: 0.3 s");
+  EXPECT_NE(e.find("ice.floe.left_edge: is '0.3 s', a time; expected a length"), std::string::npos) << e;
+  e = with("t_end: 1 s", "t_end: 1 kPa");
+  EXPECT_NE(e.find("run.t_end: is '1 kPa', a stress; expected a time"), std::string::npos) << e;
+  e = with("density: 890", "density: 890 m/s");
+  EXPECT_NE(e.find("ice.material.density: is '890 m/s', a speed; expected a density"), std::string::npos) << e;
+  e = with("depth: 0.2", "depth: 0.2 MPa");
+  EXPECT_NE(e.find("fluid.water.depth: is '0.2 MPa', a stress; expected a length"), std::string::npos) << e;
+  e = with("dx: 0.02", "dx: 0.02\n  alpha: 0.02 m");
+  EXPECT_NE(e.find("fluid.alpha: is '0.02 m', a length; expected a pure number"), std::string::npos) << e;
+  e = with("dx: 0.02", "dx: 0.02\n  probes: [0.2 m, 0.5 s]");
+  EXPECT_NE(e.find("fluid.probes[1]: is '0.5 s', a time; expected a length"), std::string::npos) << e;
+}
+
+TEST(CaseFile, AKeyGivenTwiceIsRefusedWithBothLines) {
+  const std::string e = error_of("run:\n  t_end: 3.0\n  t_end: 1.0\n" + kFluid);
+  EXPECT_NE(e.find("bad.yaml: line 3: run.t_end: given twice (first on line 2); expected each key once"),
+            std::string::npos) << e;
+  EXPECT_NE(error_of("run: {t_end: 1}\n" + kFluid + "fluid:\n  dx: 0.01\n").find("line 6: fluid: given twice (first on line 2)"),
+            std::string::npos);
+}
+
+TEST(CaseFile, AMissingKeyNamesItsMisspelling) {
+  std::string e = error_of("run: {t_ned: 3.0}\n" + kFluid);
+  EXPECT_NE(e.find("run.t_end: missing; expected a time (the section has 't_ned': a misspelling of 't_end'?)"),
+            std::string::npos) << e;
+  e = error_of("run: {t_end: 1}\nfluid:\n  dx: 0.02\n  tnak: {length: 1.0, height: 0.4}\n");
+  EXPECT_NE(e.find("fluid.tank: missing; expected a mapping (the section has 'tnak'"), std::string::npos) << e;
+  EXPECT_EQ(error_of("run: {}\n" + kFluid).find("misspelling"), std::string::npos);
+}
+
+TEST(CaseFile, TheDepthUnitMustBeTheWaters) {
+  // t_nd and x / D are in units of run.depth (else units.D): another depth than the water's
+  // would make every nondimensional output wrong.
+  std::string e = error_of("units: {D: 0.4}\nrun: {t_end: 1}\n" + kFluid);
+  EXPECT_NE(e.find("units.D: is 0.4 m, but fluid.water.depth is 0.2 m; expected the water depth"), std::string::npos)
+      << e;
+  e = error_of("run: {t_end: 1, depth: 0.3}\n" + kFluid);
+  EXPECT_NE(e.find("run.depth: is 0.3 m, but fluid.water.depth is 0.2 m"), std::string::npos) << e;
+  EXPECT_NO_THROW(load_case_text("run: {t_end: 1, depth: 0.2}\n" + kFluid, "ok.yaml"));
+}
+
+TEST(CaseFile, ACaseWithoutANameIsNamedAfterItsFile) {
+  EXPECT_EQ(load_case_text("run: {t_end: 1}\n" + kFluid, "cases/my_tank.yaml").run.name, "my_tank");
+  EXPECT_EQ(load_case_text("run: {t_end: 1, name: given}\n" + kFluid, "cases/my_tank.yaml").run.name, "given");
 }
 
 // run.stop_after_crack ends a run this long after the first crack through the thickness; the
@@ -96,7 +158,7 @@ TEST(StopRules, EachRuleEndsTheRunByItsOwnTrigger) {
   using floe::coordinator::BreakupSoFar;
   using floe::coordinator::stop_rule_met;
   const auto c = load_case_text("units: {D: 0.4}\nrun: {t_end: 60 sqrt(D/g), stop_after_crack: 6 sqrt(D/g), "
-                                "stop_after_fracture: 3 sqrt(D/g)}\n" + kFluid, "c.yaml");
+                                "stop_after_fracture: 3 sqrt(D/g)}\n" + kFluidD, "c.yaml");
   const double unit = std::sqrt(0.4 / 9.81);
   EXPECT_NEAR(c.run.stop_after_crack_s, 6 * unit, 1e-12);
   const BreakupSoFar none{NAN, NAN, 0.0};

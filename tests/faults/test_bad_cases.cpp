@@ -106,3 +106,71 @@ TEST(BadCases, EveryBrokenCommandLineIsRefusedCleanly) {
   }
   EXPECT_GE(lines, 15);
 }
+
+// A --resume that the checkpoint does not fit (a --set that changes the particles) or that
+// cannot read it is bad input: exit 2, one message naming the checkpoint and what it holds, and
+// the folder exactly as it was, so that the plain --resume still continues it.
+TEST(BadCases, ARefusedResumeLeavesTheFolderAsItWas) {
+  const fs::path out = scratch("refused_resume");
+  fs::remove_all(out);
+  const std::vector<std::string> quick = {"--no-progress", "--no-plots", "--stop-after", "5"};
+  std::vector<std::string> args = {"run", kFloatingFloe, "--out", out.string(), "--set", "fluid.dx=0.02"};
+  args.insert(args.end(), quick.begin(), quick.end());
+  Outcome o = run_floecoupler(args, out.string() + ".log");
+  ASSERT_EQ(o.code, 0) << o.output;
+  const std::vector<std::string> kept = {"case.yaml", "summary.json", "timeseries.csv", "timeseries.h5",
+                                         "checkpoint/latest"};
+  std::vector<std::string> before;
+  for (const auto& f : kept) before.push_back(slurp(out / f));
+
+  auto refused = [&](const std::vector<std::string>& extra, const std::string& expect) {
+    std::vector<std::string> a = {"run", "--resume", out.string()};
+    a.insert(a.end(), extra.begin(), extra.end());
+    a.insert(a.end(), quick.begin(), quick.end());
+    const Outcome r = run_floecoupler(a, out.string() + ".log");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("cannot resume from this checkpoint"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(expect), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(fs::absolute(out).string() + " is as it was"), std::string::npos) << r.output;
+    for (std::size_t k = 0; k < kept.size(); ++k) EXPECT_EQ(slurp(out / kept[k]), before[k]) << kept[k] << " changed";
+  };
+  refused({"--set", "fluid.tank.length=1.2", "--set", "fluid.water.length=1.2"}, "written for another configuration");
+  // A damaged coordinator checkpoint, in-process this time.
+  const fs::path step = out / "checkpoint" / lines_of(slurp(out / "checkpoint" / "latest")).front();
+  const std::string coordinator = slurp(step / "coordinator.bin");
+  {
+    std::ofstream damaged(step / "coordinator.bin", std::ios::trunc);
+    damaged << "not a checkpoint";
+  }
+  refused({"--in-process"}, "not a floecoupler coordinator checkpoint");
+  {
+    std::ofstream restored(step / "coordinator.bin", std::ios::binary | std::ios::trunc);
+    restored << coordinator;
+  }
+  std::vector<std::string> a = {"run", "--resume", out.string()};
+  a.insert(a.end(), quick.begin(), quick.end());
+  o = run_floecoupler(a, out.string() + ".log");
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(slurp(out / "summary.json").find("\"macro_steps\": 10"), std::string::npos) << slurp(out / "summary.json");
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+}
+
+// A service program that cannot be executed ends the run at once (exit 3), not at the
+// handshake's 30 s deadline, and the message says what was looked for.
+TEST(BadCases, AServiceThatCannotStartIsReportedAtOnce) {
+  const fs::path out = scratch("no_service");
+  fs::remove_all(out);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Outcome o = run_floecoupler({"run", kFloatingFloe, "--out", out.string(), "--no-progress", "--no-plots",
+                                     "--set", "run.services.fluid.command=[/nonexistent/fluid_service]"},
+                                    out.string() + ".log");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(o.code, 3) << o.output;
+  EXPECT_LT(seconds, 10.0) << o.output;
+  EXPECT_NE(o.output.find("cannot execute /nonexistent/fluid_service: No such file or directory"), std::string::npos)
+      << o.output;
+  EXPECT_NE(o.output.find("ended with exit status 127 before it connected"), std::string::npos) << o.output;
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+}

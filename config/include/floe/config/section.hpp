@@ -19,6 +19,11 @@ class CaseError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What a number measures. A number written with a unit of another kind is refused ("20 m"
+// for a modulus); a bare number is always read in SI units. frequency or rate (Hz, 1/s), acceleration
+// (m/s^2) and ratio (a pure number) have no written units here; any takes every unit.
+enum class Quantity { any, length, time, stress, density, speed, frequency, acceleration, ratio };
+
 class Section {
  public:
   // file: shown in messages; path: dotted prefix of this section ("" at the root).
@@ -35,11 +40,11 @@ class Section {
   // Numbers may carry a unit: "0.4", "0.4 m", "2 s", "29.5 kPa", "138.65 MPa", "5 GPa", or,
   // when the root has `units: {D: <depth in m>}`, the paper's nondimensional forms
   // "3.75 D" (lengths by the depth D) and "5.94 sqrt(D/g)" (times by sqrt(D/g)).
-  double number(const std::string& key) const;  // required
-  double number(const std::string& key, double fallback) const;
-  double positive(const std::string& key) const;  // required, > 0
-  double positive(const std::string& key, double fallback) const;
-  double non_negative(const std::string& key, double fallback) const;
+  double number(const std::string& key, Quantity q = Quantity::any) const;  // required
+  double number(const std::string& key, double fallback, Quantity q = Quantity::any) const;
+  double positive(const std::string& key, Quantity q = Quantity::any) const;  // required, > 0
+  double positive(const std::string& key, double fallback, Quantity q = Quantity::any) const;
+  double non_negative(const std::string& key, double fallback, Quantity q = Quantity::any) const;
   long integer(const std::string& key, long fallback) const;
   bool flag(const std::string& key, bool fallback) const;
   std::string text(const std::string& key) const;
@@ -47,8 +52,9 @@ class Section {
   // One of the allowed words.
   std::string choice(const std::string& key, const std::vector<std::string>& allowed,
                      const std::string& fallback) const;
-  std::vector<double> numbers(const std::string& key) const;  // required sequence
-  std::vector<double> numbers(const std::string& key, std::vector<double> fallback) const;
+  std::vector<double> numbers(const std::string& key, Quantity q = Quantity::any) const;  // required sequence
+  std::vector<double> numbers(const std::string& key, std::vector<double> fallback,
+                              Quantity q = Quantity::any) const;
 
   // The node under key as it is (marks it read); for values of a shape of their own.
   YAML::Node raw(const std::string& key) const { return get(key); }
@@ -76,7 +82,9 @@ class Section {
   void read_units();
   Section(YAML::Node node, std::shared_ptr<State> state, std::string path);
   YAML::Node get(const std::string& key) const;
-  double with_unit(const std::string& text, const std::string& key) const;
+  double with_unit(const std::string& text, const std::string& key, Quantity q) const;
+  // "missing; expected <what>", naming a key of this section that looks like a misspelling of it.
+  [[noreturn]] void fail_missing(const std::string& key, const std::string& what) const;
   void finish_node(const YAML::Node& node, const std::string& path) const;
 
   YAML::Node node_;
