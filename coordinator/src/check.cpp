@@ -33,6 +33,20 @@ void warn_probes_under_floe(const Case& c, std::ostream& out) {
           << " to " << x1 << " m): it reads the water's top beneath the ice, not the open water's elevation\n";
 }
 
+// A floe placed far from its Archimedes draft falls or rises at the start: worth a word before a
+// long run (a floe dropped on purpose is still allowed).
+void note_floe_draft(const Case& c, std::ostream& out) {
+  const config::Section root = config::Section::parse_text(c.text, c.file);
+  const fluid::FluidConfig fc = fluid_service::config_from_case(root);
+  const ice::IceConfig ic = ice_service::config_from_case(root);
+  const double th = ic.floe.thickness, floating = fc.depth - ic.material.density / fc.rho0 * th;
+  if (std::abs(ic.floe.bottom - floating) <= 0.5 * th) return;
+  out << "  note          the floe's bottom at y = " << ic.floe.bottom << " m is "
+      << std::abs(ic.floe.bottom - floating) / th << " th " << (ic.floe.bottom > floating ? "above" : "below")
+      << " its Archimedes draft (y = " << floating << " m): it " << (ic.floe.bottom > floating ? "falls" : "rises")
+      << " when the run starts\n";
+}
+
 // A regular wave on a floe: the thin-beam estimate of its bending against its strength, so a
 // user sees before a long run whether the wave should break it (docs/ice-model.md).
 void print_beam_estimate(const Case& c, std::ostream& out) {
@@ -133,6 +147,7 @@ int check_case(const std::string& file, const std::vector<std::string>& override
     }
     if (ice && fluid) {
       warn_probes_under_floe(c, out);
+      note_floe_draft(c, out);
       print_beam_estimate(c, out);
     }
     out << "  t_end         " << c.run.t_end_s << " s";

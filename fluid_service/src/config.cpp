@@ -100,9 +100,10 @@ void validate(const FluidConfig& c, const std::string& file) {
   if (c.tank_length / c.dx > 4.0e6 || c.tank_height / c.dx > 4.0e6)
     fail(file, "dx", "too small for the tank");
   for (std::size_t i = 0; i < c.probes.size(); ++i)
-    if (c.probes[i] < 0.0 || c.probes[i] > c.tank_length)
-      fail(file, "probes[" + std::to_string(i) + "]", "x = " + num(c.probes[i]) +
-                                                          " lies outside the tank");
+    if (!(c.probes[i] > 0.0 && c.probes[i] < c.tank_length))
+      fail(file, "probes[" + std::to_string(i) + "]",
+           "x = " + num(c.probes[i]) + " m is not inside the tank; expected 0 < x < tank.length = " +
+               num(c.tank_length) + " m (off the paddle and the far wall)");
   if (c.sponge.length < 0.0 || c.sponge.length >= c.tank_length)
     fail(file, "sponge.length", "must lie in [0, tank.length)");
   if (c.sponge.strength < 0.0) fail(file, "sponge.strength", "must be >= 0");

@@ -1,0 +1,24 @@
+# expect: fluid.probes[1]: x = 1 m is not inside the tank; expected 0 < x < tank.length = 1 m
+run:
+  name: bad
+  t_end: 0.01
+fluid:
+  dx: 0.02
+  tank:
+    length: 1.0
+    height: 0.4
+  probes: [0.5, 1.0]
+  water:
+    length: 1.0
+    depth: 0.2
+ice:
+  model: elastic
+  material:
+    youngs_modulus: 5.0e7
+    density: 890
+    flexural_strength: 1.0e5
+  floe:
+    length: 0.3
+    thickness: 0.04
+    left_edge: 0.35
+    bottom: 0.16
