@@ -18,6 +18,12 @@ std::string node_kind(const YAML::Node& n) {
   }
 }
 
+std::string shortest(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -262,7 +268,7 @@ double Section::number(const std::string& key, double fallback, Quantity q) cons
 
 double Section::positive(const std::string& key, Quantity q) const {
   const double v = number(key, q);
-  if (!(v > 0.0)) fail(key, "is " + std::to_string(v) + "; expected a positive number");
+  if (!(v > 0.0)) fail(key, "is " + shortest(v) + "; expected a positive number");
   return v;
 }
 
@@ -276,7 +282,7 @@ double Section::positive(const std::string& key, double fallback, Quantity q) co
 
 double Section::non_negative(const std::string& key, double fallback, Quantity q) const {
   const double v = number(key, fallback, q);
-  if (v < 0.0) fail(key, "is " + std::to_string(v) + "; expected zero or a positive number");
+  if (v < 0.0) fail(key, "is " + shortest(v) + "; expected zero or a positive number");
   return v;
 }
 

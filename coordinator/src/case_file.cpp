@@ -237,21 +237,36 @@ Case load_case_text(const std::string& text, const std::string& label) {
   return from_root(config::Section::parse_text(text, label), text, label);
 }
 
+Case load_case_text(const std::string& text, const std::string& label, const std::vector<std::string>& overrides) {
+  if (overrides.empty()) return load_case_text(text, label);
+  config::Section parsed = config::Section::parse_text(text, label);
+  YAML::Node root = YAML::Clone(parsed.node());
+  for (const auto& o : overrides) config::apply_override(root, o);
+  YAML::Emitter out;
+  out << root;
+  const std::string changed = std::string(out.c_str()) + "\n";
+  try {
+    return from_root(config::Section::parse_text(changed, label), changed, label);
+  } catch (const config::CaseError& e) {
+    // The file does not hold the value the message is about: name the --set that does.
+    const std::string what = e.what();
+    for (const auto& o : overrides) {
+      const std::string key = o.substr(0, o.find('='));
+      const auto at = what.find(": " + key);
+      if (at != std::string::npos && (what.compare(at + 2 + key.size(), 1, ":") == 0 ||
+                                      what.compare(at + 2 + key.size(), 1, "[") == 0))
+        throw config::CaseError(what + " (the value of --set " + o + ")");
+    }
+    throw;
+  }
+}
+
 Case load_case(const std::string& file, const std::vector<std::string>& overrides) {
   std::ifstream in(file);
   if (!in) throw config::CaseError(file + ": cannot open the case file; expected a readable YAML file");
   std::stringstream ss;
   ss << in.rdbuf();
-  std::string text = ss.str();
-  if (!overrides.empty()) {
-    config::Section parsed = config::Section::parse_text(text, file);
-    YAML::Node root = YAML::Clone(parsed.node());
-    for (const auto& o : overrides) config::apply_override(root, o);
-    YAML::Emitter out;
-    out << root;
-    text = std::string(out.c_str()) + "\n";
-  }
-  return from_root(config::Section::parse_text(text, file), text, file);
+  return load_case_text(ss.str(), file, overrides);
 }
 
 }  // namespace floe::coordinator

@@ -810,14 +810,7 @@ int run_case(const RunOptions& opt) {
       if (latest_checkpoint(out).empty())
         throw config::CaseError(out.string() + ": no checkpoint/latest in this folder; expected a run folder with a "
                                 "checkpoint (run.checkpoint_every, --stop-after, or a run stopped by Ctrl-C)");
-      c = load_case_text(read_text(out / "case.yaml"), (out / "case.yaml").string());
-      if (!opt.overrides.empty()) {
-        YAML::Node root = YAML::Load(c.text);
-        for (const auto& o : opt.overrides) config::apply_override(root, o);
-        YAML::Emitter em;
-        em << root;
-        c = load_case_text(std::string(em.c_str()) + "\n", (out / "case.yaml").string());
-      }
+      c = load_case_text(read_text(out / "case.yaml"), (out / "case.yaml").string(), opt.overrides);
       // Its file is the folder's case.yaml now: a case without run.name keeps the folder's name.
       if (!YAML::Load(c.text)["run"]["name"].IsDefined()) {
         fs::path folder = fs::absolute(out).lexically_normal();

@@ -74,6 +74,8 @@ struct Case {
 Case load_case(const std::string& file, const std::vector<std::string>& overrides);
 // Same from text (checkpoint resume, tests).
 Case load_case_text(const std::string& text, const std::string& label);
+// The case text with --set KEY=VALUE overrides applied; an error about an overridden key says so.
+Case load_case_text(const std::string& text, const std::string& label, const std::vector<std::string>& overrides);
 
 std::string case_hash(const std::string& text);
 const char* schedule_name(ScheduleKind kind);
