@@ -182,6 +182,7 @@ UnitKind kind_of(Quantity q) {
     case Quantity::frequency: return {q, "a frequency or rate", "a number in Hz (1/s), with no unit"};
     case Quantity::acceleration: return {q, "an acceleration", "a number in m/s^2, with no unit"};
     case Quantity::ratio: return {q, "a pure number", "a number with no unit"};
+    case Quantity::si: return {q, "a number in SI units", "a number with no unit"};
     case Quantity::any: break;
   }
   return {q, "a number", "a number with no unit or one of m, s, Pa, kPa, MPa, GPa, kg/m^3, m/s, D, sqrt(D/g)"};
@@ -190,10 +191,20 @@ UnitKind kind_of(Quantity q) {
 
 void Section::fail_missing(const std::string& key, const std::string& what) const {
   std::string hint;
-  if (node_.IsMap()) {
+  if (node_.IsMap() && key.size() >= 4) {  // x0 and y0 are one letter apart, not misspelt
+    // Not a key this section already read, nor a sibling of the same family (x0 / x1, f_min / f_max).
+    const auto family = [](std::string k) {
+      for (const char* pair : {"min", "max"})
+        if (const auto at = k.rfind(pair); at != std::string::npos && at + 3 == k.size()) k.resize(at);
+      k.erase(std::remove_if(k.begin(), k.end(), [](char ch) { return ch >= '0' && ch <= '9'; }), k.end());
+      return k;
+    };
     std::vector<std::string> present;
-    for (const auto& kv : node_)
-      if (kv.first.IsScalar() && kv.first.Scalar() != key) present.push_back(kv.first.Scalar());
+    for (const auto& kv : node_) {
+      if (!kv.first.IsScalar()) continue;
+      const std::string k = kv.first.Scalar();
+      if (k != key && !state_->read.count(key_path(k)) && family(k) != family(key)) present.push_back(k);
+    }
     const std::string near = did_you_mean(key, present);
     if (!near.empty()) hint = " (the section has '" + near + "': a misspelling of '" + key + "'?)";
   }

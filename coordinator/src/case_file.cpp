@@ -148,16 +148,19 @@ void check_run_security(const config::Section& root, const Case& c) {
 
 // The nondimensional outputs (t_nd, x / D) are in units of the depth the run states (run.depth,
 // else units.D): it must be the water's.
-void check_depth_unit(const config::Section& root, const fluid::FluidConfig& f, const RunSettings& r) {
-  if (!(r.depth_m > 0.0) || std::abs(r.depth_m - f.depth) <= 1e-9 * f.depth) return;
-  char buf[300];
-  std::snprintf(buf, sizeof buf,
-                "is %g m, but fluid.water.depth is %g m; expected the water depth (t_nd, x / D and the summary's "
-                "nondimensional values are in units of it)",
-                r.depth_m, f.depth);
-  const config::Section run = root.child("run");
-  if (run.has("depth")) run.fail("depth", buf);
-  root.child("units").fail("D", buf);
+void check_depth_unit(const config::Section& root, const fluid::FluidConfig& f) {
+  const auto refuse_other = [&](const config::Section& section, const char* key, double depth) {
+    if (std::abs(depth - f.depth) <= 1e-9 * f.depth) return;
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "is %g m, but fluid.water.depth is %g m; expected the water depth (\"D\", \"sqrt(D/g)\", t_nd, "
+                  "x / D and the summary's nondimensional values are in units of it)",
+                  depth, f.depth);
+    section.fail(key, buf);
+  };
+  if (root.depth_unit() > 0.0) refuse_other(root.child("units"), "D", root.depth_unit());
+  if (const config::Section run = root.child("run"); run.has("depth"))
+    refuse_other(run, "depth", run.number("depth", config::Quantity::length));
 }
 
 // Cross-section checks: the floe must lie in the tank, and the run must be reachable with
@@ -223,7 +226,7 @@ Case from_root(config::Section root, std::string text, const std::string& label)
   if (c.has_ice) ice = ice_service::config_from_case(root);
   else root.optional_child("ice");
   root.finish();
-  if (fluid) check_depth_unit(root, *fluid, c.run);
+  if (fluid) check_depth_unit(root, *fluid);
   check_run_security(root, c);
   if (ice) check_fluid_and_ice(root, fluid ? &*fluid : nullptr, *ice, c.run);
   c.text = std::move(text);

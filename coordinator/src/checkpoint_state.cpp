@@ -141,6 +141,8 @@ CoordinatorCheckpoint load_coordinator_checkpoint(const std::filesystem::path& f
   const auto nc = r.pod<std::uint64_t>();
   for (std::uint64_t k = 0; k < nc; ++k) c.columns.push_back(r.text());
   const auto nr = r.pod<std::uint64_t>();
+  const auto bytes = static_cast<std::uint64_t>(std::filesystem::file_size(file));
+  if (nc > 0 && nr > bytes / (8 * nc)) throw std::runtime_error(file.string() + ": corrupt coordinator checkpoint");
   c.rows.assign(nr, std::vector<double>(nc));
   for (auto& row : c.rows)
     for (auto& v : row) v = r.pod<double>();

@@ -57,6 +57,20 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
+// The case_name of the folder's summary.json, else the folder's own name.
+std::string earlier_run_name(const fs::path& out) {
+  std::ifstream in(out / "summary.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str(), key = "\"case_name\": \"";
+  if (const auto at = text.find(key); at != std::string::npos)
+    if (const auto end = text.find('"', at + key.size()); end != std::string::npos)
+      return text.substr(at + key.size(), end - at - key.size());
+  fs::path folder = fs::absolute(out).lexically_normal();
+  if (folder.filename().empty()) folder = folder.parent_path();  // "DIR/"
+  return folder.filename().string();
+}
+
 // Makes the output folder or says why it cannot (bad input: exit 2, nothing left behind).
 void prepare_out_dir(const fs::path& out, bool resume) {
   std::error_code ec;
@@ -211,7 +225,7 @@ void Run::start_peers() {
     if (endpoint.empty())
       endpoint = "ipc:///tmp/floecoupler-" + std::to_string(getpid()) + "-" + case_.hash.substr(0, 8) + ".sock";
     bus_ = std::make_unique<bus::CoordinatorBus>(*context_, endpoint, bo);
-    std::vector<bus::Role> roles;
+    std::vector<bus::Role> roles, child_roles;
     auto launch = [&](bus::Role role, const ServiceSettings& s, const char* exe) {
       roles.push_back(role);
       if (!s.endpoint.empty() && s.command.empty()) return;  // already running, connects by itself
@@ -224,12 +238,14 @@ void Run::start_peers() {
                                  "--curve-key-dir", security.service_key_dir});
       }
       children_.emplace_back(argv);
+      child_roles.push_back(role);
     };
     if (case_.has_fluid) launch(floe::v1::FLUID, case_.run.fluid_service, "fluid_service");
     if (case_.has_ice) launch(floe::v1::ICE, case_.run.ice_service, "ice_service");
     const std::string run_id = case_.run.name + "-" + case_.hash.substr(0, 8);
     // The handshake in slices, so that a service that could not start or died at once is
-    // reported when it ends, not at the deadline.
+    // reported when it ends, not at the deadline. A command that exits 0 may have started the
+    // service in the background: only a failed one, of a role not yet connected, ends it.
     const auto deadline = Clock::now() + std::chrono::milliseconds(std::max<std::uint32_t>(30000, case_.run.timeout_ms));
     for (;;) {
       try {
@@ -239,9 +255,11 @@ void Run::start_peers() {
       } catch (const bus::Timeout&) {
         if (Clock::now() >= deadline) throw;
       }
-      for (auto& child : children_)
-        if (const int status = child.exit_status(); status >= 0)
-          throw bus::BusError("the service " + child.describe() + " ended with exit status " + std::to_string(status) +
+      const std::vector<bus::Role> connected = bus_->roles();
+      for (std::size_t k = 0; k < children_.size(); ++k)
+        if (const int status = children_[k].exit_status();
+            status > 0 && std::find(connected.begin(), connected.end(), child_roles[k]) == connected.end())
+          throw bus::BusError("the service " + children_[k].describe() + " ended with exit status " + std::to_string(status) +
                               " before it connected" +
                               (status == 127 ? " (127: it could not be executed; expected the build's bin/ folder "
                                                "beside floecoupler, the program on PATH, or run.services.ROLE.command)"
@@ -417,6 +435,7 @@ void Run::resume_from(const fs::path& folder) {
     if (!rep.has_checkpoint_restored())
       throw bus::BusError(p->name() + " service answered " + std::string(bus::body_name(rep)) + " to a checkpoint_restore");
   }
+  resumed_ = true;  // from here on the folder is rewritten (time series, snapshots)
   state_ = c.state;
   breakup_.restore(c.events, c.edge_x, c.middle_id, c.middle_y0, c.merge_distance, c.initial_x);
   if (peers_.ice) breakup_.update(state_.ice, state_.time_s);  // the pieces, for a summary before the next step
@@ -662,7 +681,6 @@ int Run::execute() {
     start_peers();
     if (!opt_.resume_dir.empty()) {
       resume_from(latest_checkpoint(out_));  // run_case made sure there is one
-      resumed_ = true;
       write_file_atomically(out_ / "case.yaml", case_.text);  // with this resume's --set values
       collect_diagnostic_names();
       map_checkpoint_columns();
@@ -811,12 +829,9 @@ int run_case(const RunOptions& opt) {
         throw config::CaseError(out.string() + ": no checkpoint/latest in this folder; expected a run folder with a "
                                 "checkpoint (run.checkpoint_every, --stop-after, or a run stopped by Ctrl-C)");
       c = load_case_text(read_text(out / "case.yaml"), (out / "case.yaml").string(), opt.overrides);
-      // Its file is the folder's case.yaml now: a case without run.name keeps the folder's name.
-      if (!YAML::Load(c.text)["run"]["name"].IsDefined()) {
-        fs::path folder = fs::absolute(out).lexically_normal();
-        if (folder.filename().empty()) folder = folder.parent_path();  // "DIR/"
-        c.run.name = folder.filename().string();
-      }
+      // Its file is the folder's case.yaml now: a case without run.name keeps the name its run
+      // had (the summary's), else takes the folder's.
+      if (!YAML::Load(c.text)["run"]["name"].IsDefined()) c.run.name = earlier_run_name(out);
     } else {
       c = load_case(opt.case_file, opt.overrides);
       out = opt.out_dir.empty() ? fs::path("out") / c.run.name : opt.out_dir;

@@ -52,7 +52,7 @@ Box parse_box(const config::Section& g) {
 }
 
 std::pair<double, double> parse_pair(const config::Section& g, const std::string& key) {
-  const std::vector<double> v = g.numbers(key, {0.0, 0.0});
+  const std::vector<double> v = g.numbers(key, {0.0, 0.0}, Q::si);
   if (v.size() != 2) g.fail(key, "has " + std::to_string(v.size()) + " numbers; expected [x, y]");
   return {v[0], v[1]};
 }
@@ -95,10 +95,10 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
     cfg.cfl = n->positive("cfl", cfg.cfl, Q::ratio);
     if (cfg.cfl > 0.3)
       n->fail("cfl", "is " + num(cfg.cfl) + "; expected at most 0.3 (Eq. 14: dt_I <= 0.3 h / q_I)");
-    cfg.viscosity_alpha = n->non_negative("viscosity_alpha", cfg.viscosity_alpha);
-    cfg.viscosity_beta = n->non_negative("viscosity_beta", cfg.viscosity_beta);
-    cfg.hourglass_alpha = n->non_negative("hourglass_alpha", cfg.hourglass_alpha);
-    cfg.hourglass_stiffness = n->non_negative("hourglass_stiffness", cfg.hourglass_stiffness);
+    cfg.viscosity_alpha = n->non_negative("viscosity_alpha", cfg.viscosity_alpha, Q::ratio);
+    cfg.viscosity_beta = n->non_negative("viscosity_beta", cfg.viscosity_beta, Q::ratio);
+    cfg.hourglass_alpha = n->non_negative("hourglass_alpha", cfg.hourglass_alpha, Q::ratio);
+    cfg.hourglass_stiffness = n->non_negative("hourglass_stiffness", cfg.hourglass_stiffness, Q::ratio);
     const bool total = cfg.formulation == IceFormulation::total_lagrangian;
     if (n->has("reference_fit") && !total)
       n->fail("reference_fit", "applies to ice.formulation: total_lagrangian only; expected it "
@@ -107,7 +107,7 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
       n->fail("fracture_plastic_strain", "applies to ice.formulation: total_lagrangian only; "
                                          "expected it unset with updated_lagrangian");
     cfg.fracture_plastic_strain =
-        n->positive("fracture_plastic_strain", cfg.fracture_plastic_strain);
+        n->positive("fracture_plastic_strain", cfg.fracture_plastic_strain, Q::ratio);
     cfg.reference_fit = n->choice("reference_fit", {"quadratic", "linear"}, "quadratic") == "linear"
                             ? ReferenceFit::linear
                             : ReferenceFit::quadratic;
@@ -118,13 +118,13 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
     if (!total && n->has("hourglass_stiffness"))
       n->fail("hourglass_stiffness", "applies to ice.formulation: total_lagrangian only; expected "
                                      "it unset with updated_lagrangian (use hourglass_alpha)");
-    cfg.artificial_stress = n->non_negative("artificial_stress", cfg.artificial_stress);
+    cfg.artificial_stress = n->non_negative("artificial_stress", cfg.artificial_stress, Q::ratio);
     cfg.artificial_stress_exponent =
         static_cast<int>(n->integer("artificial_stress_exponent", cfg.artificial_stress_exponent));
     if (cfg.artificial_stress_exponent < 1 || cfg.artificial_stress_exponent > 8)
       n->fail("artificial_stress_exponent", "is " + std::to_string(cfg.artificial_stress_exponent) +
                                                 "; expected 1 to 8 (Gray et al.: 4)");
-    cfg.xsph = n->non_negative("xsph", cfg.xsph);
+    cfg.xsph = n->non_negative("xsph", cfg.xsph, Q::ratio);
     if (cfg.xsph > 1.0) n->fail("xsph", "is " + num(cfg.xsph) + "; expected 0 to 1 (Eq. 12: 0.1)");
   }
   cfg.separation = ice.flag("separation", cfg.separation);
@@ -154,15 +154,15 @@ IceConfig parse_ice_section(const config::Section& ice, std::optional<double> sh
     auto& iv = cfg.initial_velocity;
     if (p == "cantilever") {
       iv.profile = P::cantilever;
-      iv.amplitude = v->positive("amplitude");
-      iv.clamp_x = v->number("clamp_x", cfg.floe.left_edge);
-      iv.length = v->positive("length");
+      iv.amplitude = v->positive("amplitude", Q::speed);
+      iv.clamp_x = v->number("clamp_x", cfg.floe.left_edge, Q::length);
+      iv.length = v->positive("length", Q::length);
     } else if (p == "stretch") {
       iv.profile = P::stretch;
-      iv.strain_rate = v->number("strain_rate");
+      iv.strain_rate = v->number("strain_rate", Q::frequency);
     } else if (p == "rotation") {
       iv.profile = P::rotation;
-      iv.angular_velocity = v->number("angular_velocity");
+      iv.angular_velocity = v->number("angular_velocity", Q::frequency);
     }
   }
   return cfg;

@@ -117,6 +117,11 @@ TEST(CaseFile, AUnitOfTheWrongKindIsRefused) {
   EXPECT_NE(e.find("fluid.alpha: is '0.02 m', a length; expected a pure number"), std::string::npos) << e;
   e = with("dx: 0.02", "dx: 0.02\n  probes: [0.2 m, 0.5 s]");
   EXPECT_NE(e.find("fluid.probes[1]: is '0.5 s', a time; expected a length"), std::string::npos) << e;
+  e = with("  floe:", "  numerics: {viscosity_alpha: 1 kPa}\n  floe:");
+  EXPECT_NE(e.find("ice.numerics.viscosity_alpha: is '1 kPa', a stress; expected a pure number"), std::string::npos)
+      << e;
+  e = with("  floe:", "  initial_velocity: {profile: cantilever, amplitude: 0.1 D, length: 0.3}\n  floe:");
+  EXPECT_NE(e.find("ice.initial_velocity.amplitude: is '0.1 D', a length; expected a speed"), std::string::npos) << e;
 }
 
 TEST(CaseFile, AKeyGivenTwiceIsRefusedWithBothLines) {
@@ -134,6 +139,11 @@ TEST(CaseFile, AMissingKeyNamesItsMisspelling) {
   e = error_of("run: {t_end: 1}\nfluid:\n  dx: 0.02\n  tnak: {length: 1.0, height: 0.4}\n");
   EXPECT_NE(e.find("fluid.tank: missing; expected a mapping (the section has 'tnak'"), std::string::npos) << e;
   EXPECT_EQ(error_of("run: {}\n" + kFluid).find("misspelling"), std::string::npos);
+  // A sibling of the same family is not a misspelling: x1 beside a missing x0.
+  e = error_of("run: {t_end: 1}\nfluid:\n  dx: 0.02\n  tank: {length: 1.0, height: 0.4}\n"
+               "  water: {length: 1.0, depth: 0.2, blocks: [{x1: 0.5, y0: 0, y1: 0.1}]}\n");
+  EXPECT_NE(e.find("fluid.water.blocks[0].x0: missing; expected a length"), std::string::npos) << e;
+  EXPECT_EQ(e.find("misspelling"), std::string::npos) << e;
 }
 
 TEST(CaseFile, TheDepthUnitMustBeTheWaters) {
@@ -145,6 +155,9 @@ TEST(CaseFile, TheDepthUnitMustBeTheWaters) {
   e = error_of("run: {t_end: 1, depth: 0.3}\n" + kFluid);
   EXPECT_NE(e.find("run.depth: is 0.3 m, but fluid.water.depth is 0.2 m"), std::string::npos) << e;
   EXPECT_NO_THROW(load_case_text("run: {t_end: 1, depth: 0.2}\n" + kFluid, "ok.yaml"));
+  // Both stated: each must be the water's (units.D scales "D" and "sqrt(D/g)" in the file).
+  e = error_of("units: {D: 0.4}\nrun: {t_end: 1, depth: 0.2}\n" + kFluid);
+  EXPECT_NE(e.find("units.D: is 0.4 m, but fluid.water.depth is 0.2 m"), std::string::npos) << e;
 }
 
 TEST(CaseFile, ACaseWithoutANameIsNamedAfterItsFile) {

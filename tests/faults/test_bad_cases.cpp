@@ -174,3 +174,18 @@ TEST(BadCases, AServiceThatCannotStartIsReportedAtOnce) {
   fs::remove_all(out);
   fs::remove(out.string() + ".log");
 }
+
+// A launcher command that starts the service in the background and exits 0 is not a failure:
+// the handshake waits for the service it started.
+TEST(BadCases, ALauncherThatExitsAfterStartingItsServiceStillRuns) {
+  const fs::path out = scratch("background_launcher");
+  fs::remove_all(out);
+  const std::string command = "run.services.fluid.command=[sh, -c, '" + kBin + "/fluid_service \"$@\" &', sh]";
+  const Outcome o = run_floecoupler({"run", kFloatingFloe, "--out", out.string(), "--no-progress", "--no-plots",
+                                     "--set", "fluid.dx=0.02", "--stop-after", "3", "--set", command},
+                                    out.string() + ".log");
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(slurp(out / "summary.json").find("\"macro_steps\": 3"), std::string::npos) << o.output;
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+}

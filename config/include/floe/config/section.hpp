@@ -20,9 +20,10 @@ class CaseError : public std::runtime_error {
 };
 
 // What a number measures. A number written with a unit of another kind is refused ("20 m"
-// for a modulus); a bare number is always read in SI units. frequency or rate (Hz, 1/s), acceleration
-// (m/s^2) and ratio (a pure number) have no written units here; any takes every unit.
-enum class Quantity { any, length, time, stress, density, speed, frequency, acceleration, ratio };
+// for a modulus); a bare number is always read in SI units. frequency or rate (Hz, 1/s),
+// acceleration (m/s^2), ratio (a pure number) and si (any other SI quantity, e.g. a force per
+// width in N/m) have no written units here; any takes every unit.
+enum class Quantity { any, length, time, stress, density, speed, frequency, acceleration, ratio, si };
 
 class Section {
  public:
