@@ -136,7 +136,9 @@ int check_case(const std::string& file, const std::vector<std::string>& override
       // nor with 0.1; a droplet of one or two particles, what an overwash leaves, needs 0.2.
       const bool overwash = fc.wavemaker.type == fluid::WavemakerType::solitary ||
                             fc.wavemaker.type == fluid::WavemakerType::focused;
-      if (alpha < 0.1 && choice.n > 4)
+      // Still water under a floe strands none: only a wave, or water placed on it, can.
+      const bool water_on_top = fc.wavemaker.type != fluid::WavemakerType::none || !fc.water_blocks.empty();
+      if (alpha < 0.1 && choice.n > 4 && water_on_top)
         out << "  warning       n > 4 with a fluid-ice alpha below 0.1: water stranded on the floe (an overwash on a\n"
                "                corner) oscillates and grows until it yields the floe; set\n"
                "                fluid.ice_interface.alpha: 0.1 (docs/coupling.md, \"Water stranded on the floe\")\n";

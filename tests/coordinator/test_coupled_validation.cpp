@@ -294,6 +294,9 @@ TEST(StrandedWater, CheckWarnsBelowTheInterfaceViscosityThatHoldsIt) {
   out = slurp(log);
   EXPECT_NE(out.find("warning       n > 4 with a fluid-ice alpha below 0.1"), std::string::npos) << out;
   EXPECT_NE(out.find("fluid.ice_interface.alpha: 0.1"), std::string::npos) << out;
+  // A floe in still water strands nothing: no warning at the same alpha.
+  ASSERT_EQ(run("check " + kCases + "floating_floe.yaml --set fluid.ice_interface.alpha=0.02", log), 0) << slurp(log);
+  EXPECT_EQ(slurp(log).find("warning"), std::string::npos) << slurp(log);
   // A wave that washes over the floe leaves droplets: 0.2 (docs/coupling.md).
   const std::string solitary = std::string(FLOE_SOURCE_DIR) + "/cases/paper/solitary_h030.yaml";
   ASSERT_EQ(run("check " + solitary, log), 0) << slurp(log);
