@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "floe/fluid/wavemaker.hpp"
 #include "floe/fluid_service/handler.hpp"
 #include "floe/ice_service/handler.hpp"
 
@@ -178,6 +179,17 @@ void check_fluid_and_ice(const config::Section& root, const fluid::FluidConfig* 
                     "0 <= left_edge and left_edge + length <= tank.length",
                     x0, x1, f->tank_length);
       floe.fail("left_edge", buf);
+    }
+    // The paddle must not reach the floe, nor come within its own kernel's support of it.
+    if (const auto paddle = fluid::make_wavemaker(f->wavemaker, f->depth, f->gravity)) {
+      const double reach = paddle->max_excursion() + 2.0 * f->h_over_dx * f->dx;
+      if (x0 < reach) {
+        std::snprintf(buf, sizeof buf,
+                      "the floe starts at x = %g m, but the paddle moves up to x = %g m and its particles act %g m "
+                      "beyond; expected left_edge >= %g m",
+                      x0, paddle->max_excursion(), 2.0 * f->h_over_dx * f->dx, reach);
+        floe.fail("left_edge", buf);
+      }
     }
     const double y0 = i.floe.bottom, y1 = y0 + i.floe.thickness;
     if (y0 < 0.0) {
