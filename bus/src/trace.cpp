@@ -128,6 +128,7 @@ bool TraceReader::next(TraceRecord& record) {
   auto stop = [this](const std::string& why) {
     done_ = true;
     clean_ = false;
+    corrupt_ = why.find("corrupt") != std::string::npos;
     stop_message_ = "stopped at byte " + std::to_string(offset_) + " after " + std::to_string(records_) +
                     " complete records: " + why;
     return false;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "floe/fluid/wavemaker.hpp"
 #include "floe/fluid_service/handler.hpp"
@@ -124,6 +125,15 @@ bool reachable_from_other_hosts(const std::string& endpoint) {
 void check_run_security(const config::Section& root, const Case& c) {
   const RunSettings& r = c.run;
   const config::Section run = root.child("run");
+  // A service started by hand connects to run.endpoint: without one the coordinator would listen
+  // on a private ipc:// address that service cannot know.
+  for (const auto& [role, s, present] : {std::tuple{"fluid", &r.fluid_service, c.has_fluid},
+                                          std::tuple{"ice", &r.ice_service, c.has_ice}})
+    if (present && !s->endpoint.empty() && s->command.empty() && r.endpoint.empty())
+      run.child("services").child(role).fail(
+          "endpoint", "the " + std::string(role) +
+                          " service is started by hand, but run.endpoint is not set; expected run.endpoint, the URL "
+                          "the coordinator binds and the service's --connect URL (e.g. tcp://127.0.0.1:5555)");
   if (r.security.curve) {
     const config::Section sec = run.child("security");
     auto folder = [&](const char* key, const std::string& dir, const char* what) {

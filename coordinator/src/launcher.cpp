@@ -20,6 +20,11 @@ ChildProcess::ChildProcess(std::vector<std::string> argv) : argv_(std::move(argv
   for (auto& a : argv_) args.push_back(a.data());
   args.push_back(nullptr);
   const pid_t parent = getpid();
+  // Built before the fork: the child of a threaded process should allocate as little as it can.
+  std::error_code ec;
+  std::string child_path = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path().string();
+  if (const char* rest = std::getenv("PATH"); !child_path.empty() && rest && *rest)
+    child_path.append(1, ':').append(rest);
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("cannot start " + argv_[0] + ": fork failed");
   if (pid_ == 0) {
@@ -35,6 +40,8 @@ ChildProcess::ChildProcess(std::vector<std::string> argv) : argv_(std::move(argv
     // (default spin), 19.5 s (PASSIVE), 10.4 s (GOMP_SPINCOUNT=10000), 10.2 s (30000); the
     // in-process run takes 7.5 s. A user's own OMP_WAIT_POLICY or GOMP_SPINCOUNT wins.
     if (!std::getenv("OMP_WAIT_POLICY")) setenv("GOMP_SPINCOUNT", "20000", 0);
+    // A bare name (ice_service, or env ... ice_service) finds the programs beside this one first.
+    if (!child_path.empty()) setenv("PATH", child_path.c_str(), 1);
     execvp(args[0], args.data());
     std::fprintf(stderr, "floecoupler: cannot execute %s: %s\n", args[0], std::strerror(errno));
     _exit(127);

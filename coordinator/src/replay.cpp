@@ -294,6 +294,10 @@ RecordedSession read_session(const std::string& trace_path, bus::Role role) {
   s.records = reader->complete_records();
   s.clean = reader->clean();
   s.stop_message = reader->stop_message();
+  if (reader->corrupt())
+    throw std::runtime_error(trace_path + ": " + s.stop_message +
+                             "; expected an intact trace (one cut short by a run that died replays up to its cut, "
+                             "a damaged one does not)");
   if (!accepted)
     throw std::runtime_error(trace_path + ": no accepted " + std::string(bus::role_name(role)) +
                              " service in this trace (" + std::to_string(s.records) +

@@ -123,6 +123,11 @@ struct Failure {
   std::string message;
 };
 
+// Ctrl-C or SIGTERM before the services connected: nothing was computed.
+struct HandshakeInterrupted {
+  int signal;
+};
+
 class Run {
  public:
   Run(const RunOptions& opt, Case c, fs::path out) : opt_(opt), case_(std::move(c)), out_(std::move(out)) {}
@@ -246,8 +251,13 @@ void Run::start_peers() {
     // The handshake in slices, so that a service that could not start or died at once is
     // reported when it ends, not at the deadline. A command that exits 0 may have started the
     // service in the background: only a failed one, of a role not yet connected, ends it.
+    for (bus::Role role : roles)
+      if (std::find(child_roles.begin(), child_roles.end(), role) == child_roles.end())
+        std::cerr << "floecoupler: waiting for the " << bus::role_name(role) << " service: start it with "
+                  << bus::role_name(role) << "_service --connect " << bus_->endpoint() << "\n";
     const auto deadline = Clock::now() + std::chrono::milliseconds(std::max<std::uint32_t>(30000, case_.run.timeout_ms));
     for (;;) {
+      if (const int sig = InterruptWatch::received()) throw HandshakeInterrupted{sig};
       try {
         hellos_ = bus_->accept(roles, case_.hash, case_.text, run_id,
                                std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
@@ -738,6 +748,11 @@ int Run::execute() {
     }
     progress.finish();
     if (!stopped_early && last_snapshot_step_ != state_.macro_step) snapshot();  // the end is always in one
+  } catch (const HandshakeInterrupted& e) {
+    stop_services("coordinator interrupted");
+    std::cerr << "floecoupler: interrupted by " << (e.signal == SIGINT ? "SIGINT" : "SIGTERM")
+              << " while waiting for the services to connect; nothing was computed\n";
+    return 128 + e.signal;
   } catch (const config::CaseError& e) {
     failure = Failure{exit_bad_input, e.what()};
   } catch (const bus::RemoteError& e) {

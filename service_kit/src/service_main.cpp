@@ -1,6 +1,7 @@
 #include <csignal>
 #include <cstring>
 #include <iostream>
+#include <limits>
 
 #include <zmq.hpp>
 
@@ -15,6 +16,7 @@ namespace {
 int usage(const ServiceDescription& s, const std::string& what) {
   std::cerr << s.program << ": " << what << "\nusage: " << s.program << " --connect URL"
             << (s.models.empty() ? "" : " [--model NAME]") << " [--timeout-ms N] [--heartbeat-ms N]\n"
+            << "       --timeout-ms: how long to wait for the coordinator (30000; 0: until it is there)\n"
             << "       [--curve-server-key FILE --curve-key-dir DIR]   (CURVE: the coordinator's public key, this service's pair)\n";
   if (!s.models.empty()) {
     std::cerr << "  models:";
@@ -51,6 +53,12 @@ int service_main(int argc, char** argv, const ServiceDescription& s) {
         options.curve_key_dir = value("this service's key pair folder (floecoupler keygen DIR)");
       } else if (a == "--timeout-ms") {
         connect_ms = std::stol(value("milliseconds"));
+        if (connect_ms < 0) throw std::invalid_argument("--timeout-ms needs 0 (wait until the coordinator is there) or more");
+        if (connect_ms == 0) connect_ms = std::numeric_limits<std::int32_t>::max();  // 24 days
+      } else if (a == "--heartbeat-ms") {
+        const long ms = std::stol(value("milliseconds"));
+        if (ms < 10) throw std::invalid_argument("--heartbeat-ms needs at least 10");
+        options.heartbeat_ms = static_cast<std::uint32_t>(ms);
       } else if (a == "--help" || a == "-h") {
         usage(s, "a floecoupler solver service");
         return 0;

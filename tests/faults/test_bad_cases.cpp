@@ -189,3 +189,42 @@ TEST(BadCases, ALauncherThatExitsAfterStartingItsServiceStillRuns) {
   fs::remove_all(out);
   fs::remove(out.string() + ".log");
 }
+
+// run.services.ROLE.command takes a bare program name: the programs beside floecoupler are found
+// first (the test's own PATH does not hold the build's bin/).
+TEST(BadCases, ABareServiceNameFindsTheBuildsProgram) {
+  const fs::path out = scratch("bare_service_name");
+  fs::remove_all(out);
+  const Outcome o = run_floecoupler({"run", kFloatingFloe, "--out", out.string(), "--no-progress", "--no-plots",
+                                     "--set", "fluid.dx=0.02", "--stop-after", "3", "--set",
+                                     "run.services.ice.command=[env, OMP_NUM_THREADS=1, ice_service, --model, elastic]"},
+                                    out.string() + ".log");
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(slurp(out / "summary.json").find("floe_ice/elastic"), std::string::npos) << slurp(out / "summary.json");
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+}
+
+// Ctrl-C or SIGTERM while the coordinator waits for a service started by hand ends it at once.
+TEST(BadCases, SigtermWhileWaitingForAServiceEndsTheRunAtOnce) {
+  const fs::path out = scratch("waiting_for_service");
+  fs::remove_all(out);
+  const pid_t pid = spawn({kBin + "/floecoupler", "run", kFloatingFloe, "--out", out.string(), "--no-progress",
+                           "--set", "run.endpoint=ipc://" + out.string() + ".sock", "--set",
+                           "run.services.ice.endpoint=ipc://" + out.string() + ".sock"},
+                          out.string() + ".log");
+  ASSERT_TRUE(wait_until([&] { return slurp(out.string() + ".log").find("waiting for the ice service") != std::string::npos; },
+                         std::chrono::milliseconds(10000)))
+      << slurp(out.string() + ".log");
+  const auto t0 = std::chrono::steady_clock::now();
+  kill(pid, SIGTERM);
+  const auto code = wait_exit(pid, std::chrono::milliseconds(5000));
+  ASSERT_TRUE(code.has_value()) << "still waiting 5 s after SIGTERM";
+  EXPECT_EQ(*code, 128 + SIGTERM);
+  EXPECT_LT(ms_since(t0), 2000.0);
+  EXPECT_NE(slurp(out.string() + ".log").find("interrupted by SIGTERM while waiting for the services to connect"),
+            std::string::npos)
+      << slurp(out.string() + ".log");
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+}

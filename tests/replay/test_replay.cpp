@@ -179,6 +179,27 @@ TEST(Replay, CutTraceReplaysUpToTheCut) {
   fs::remove_all(dir);
 }
 
+// A trace damaged in the middle (a record all there but wrong) is refused, where a cut one
+// replays up to its cut: a replay of a damaged file must not end in MATCH.
+TEST(Replay, DamagedTraceIsRefused) {
+  const fs::path dir = scratch("damaged");
+  const fs::path trace = record(dir, "");
+  {
+    std::fstream f(trace, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(static_cast<std::streamoff>(fs::file_size(trace) / 2));
+    const char c = static_cast<char>(f.peek());
+    f.seekp(static_cast<std::streamoff>(fs::file_size(trace) / 2));
+    f.put(static_cast<char>(c ^ 0x5a));
+  }
+  const fs::path log = dir / "replay.log";
+  EXPECT_EQ(floecoupler("replay " + trace.string() + " --against ice", log), 2) << slurp(log);
+  const std::string out = slurp(log);
+  EXPECT_TRUE(contains(out, "CRC mismatch (corrupt record)")) << out;
+  EXPECT_TRUE(contains(out, "expected an intact trace")) << out;
+  EXPECT_FALSE(contains(out, "MATCH")) << out;
+  fs::remove_all(dir);
+}
+
 // Replay (b): `serve --as fluid` stands in for the recorded fluid; a live ice service started
 // separately (as a user would, e.g. under a debugger) reproduces the recorded ice replies.
 // A live service whose replies leave the recording is stopped with the step and field.

@@ -61,6 +61,9 @@ class TraceReader {
   bool next(TraceRecord& record);
   std::uint64_t complete_records() const { return records_; }
   bool clean() const { return clean_; }
+  // The stop was at a record that is all there but wrong (bad magic, bad length, CRC): the
+  // file is damaged, where a run that died leaves a cut (truncated) last record.
+  bool corrupt() const { return corrupt_; }
   const std::string& stop_message() const { return stop_message_; }
 
  private:
@@ -68,6 +71,7 @@ class TraceReader {
   std::uint64_t offset_ = 0;
   std::uint64_t records_ = 0;
   bool clean_ = true;
+  bool corrupt_ = false;
   bool done_ = false;
   std::string stop_message_;
 };
