@@ -113,13 +113,16 @@ RunSettings read_run(const config::Section& root) {
   return r;
 }
 
-// A tcp:// bind that other hosts can reach: anything but 127.x.x.x, localhost and ::1.
+}  // namespace
+
 bool reachable_from_other_hosts(const std::string& endpoint) {
   if (endpoint.rfind("tcp://", 0) != 0) return false;
   const std::string rest = endpoint.substr(6);
   const std::string host = rest.substr(0, rest.rfind(':'));
   return !(host.rfind("127.", 0) == 0 || host == "localhost" || host == "[::1]" || host == "::1");
 }
+
+namespace {
 
 // Checks only possible once every section is read (so unknown keys are reported first).
 void check_run_security(const config::Section& root, const Case& c) {

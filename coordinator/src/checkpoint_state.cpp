@@ -172,10 +172,11 @@ std::filesystem::path checkpoint_folder(const std::filesystem::path& out_dir, st
 }
 
 void mark_latest_checkpoint(const std::filesystem::path& out_dir, const std::filesystem::path& folder,
-                            long keep_every) {
+                            long keep_every, const std::filesystem::path& keep) {
   const auto previous = latest_checkpoint(out_dir);
   write_file_atomically(out_dir / "checkpoint" / "latest", folder.filename().string() + "\n");
   if (previous.empty() || previous == folder) return;
+  if (!keep.empty() && std::filesystem::absolute(previous) == std::filesystem::absolute(keep)) return;
   unsigned long long step = 0;
   const bool numbered = std::sscanf(previous.filename().string().c_str(), "step_%llu", &step) == 1;
   if (keep_every > 0 && numbered && step % static_cast<unsigned long long>(keep_every) == 0) return;

@@ -426,6 +426,9 @@ int drive_session(const ReplayOptions& opt, const ReplayDriverSetup& setup, std:
   std::optional<ChildProcess> child;
   if (!setup.launch_argv.empty()) {
     std::vector<std::string> argv = setup.launch_argv;
+    const std::string& recorded = session.hello.solver_name();
+    if (const auto slash = recorded.find('/'); setup.recorded_model && slash != std::string::npos)
+      argv.insert(argv.end(), {"--model", recorded.substr(slash + 1)});
     argv.push_back("--connect");
     argv.push_back(link->endpoint());
     try {
@@ -467,6 +470,9 @@ int drive_session(const ReplayOptions& opt, const ReplayDriverSetup& setup, std:
   const v1::Hello& hello = hellos.at(opt.role);
   out << me << ": " << role << " service " << hello.solver_name() << " " << hello.solver_version()
       << " accepted\n";
+  if (hello.solver_name() != session.hello.solver_name())
+    out << me << ": note: the trace was recorded with " << session.hello.solver_name()
+        << "; a difference may be the other solver's, not a change of the same one\n";
 
   // 3. The recorded requests, in order; every reply compared with the recorded one.
   std::error_code ec;
@@ -603,8 +609,10 @@ int replay_trace(const ReplayOptions& opt, std::ostream& out, std::ostream& err)
   // A bare built-in name (`--service "ice_service --model rigid"`) is the one next to us.
   if (!setup.launch_argv.empty() && setup.launch_argv[0].find('/') == std::string::npos)
     setup.launch_argv[0] = find_service_executable(setup.launch_argv[0]);
-  if (setup.launch_argv.empty())
+  if (setup.launch_argv.empty()) {
     setup.launch_argv.push_back(find_service_executable(o.role == v1::FLUID ? "fluid_service" : "ice_service"));
+    setup.recorded_model = true;
+  }
   if (o.endpoint.empty())
     o.endpoint = "ipc:///tmp/floecoupler-replay-" + std::to_string(getpid()) + ".sock";
   return drive_session(o, setup, out, err);

@@ -194,7 +194,8 @@ class Run {
   std::string ended_by_;  // the run.stop_* key that ended the run before t_end, if one did
   double next_output_s_ = 0.0;
   std::string last_checkpoint_ = "none";
-  bool resumed_ = false;  // --resume: the checkpoint is restored (before that, the folder is left alone)
+  bool resumed_ = false;
+  fs::path resumed_from_;  // the checkpoint a --resume started from  // --resume: the checkpoint is restored (before that, the folder is left alone)
   double handler_seconds_ = 0.0;  // snapshots and checkpoints: the services' work, not messaging
   // The wall of the macro-step loop and the solvers' own step time within it, so that the cost
   // of a mode can be told from its set-up.
@@ -411,7 +412,8 @@ void Run::checkpoint() {
   c.next_output_s = next_output_s_;
   save_coordinator_checkpoint(folder / "coordinator.bin", c);
   write_file_atomically(folder / "case.yaml", case_.text);
-  mark_latest_checkpoint(out_, folder, case_.run.keep_checkpoints_every);
+  // A recorded resume keeps the checkpoint it started from: its trace replays from there.
+  mark_latest_checkpoint(out_, folder, case_.run.keep_checkpoints_every, opt_.record_trace.empty() ? fs::path() : resumed_from_);
   last_checkpoint_ = folder.string() + " (macro step " + std::to_string(state_.macro_step) + ")";
 }
 
@@ -446,6 +448,7 @@ void Run::resume_from(const fs::path& folder) {
       throw bus::BusError(p->name() + " service answered " + std::string(bus::body_name(rep)) + " to a checkpoint_restore");
   }
   resumed_ = true;  // from here on the folder is rewritten (time series, snapshots)
+  resumed_from_ = folder;
   state_ = c.state;
   breakup_.restore(c.events, c.edge_x, c.middle_id, c.middle_y0, c.merge_distance, c.initial_x);
   if (peers_.ice) breakup_.update(state_.ice, state_.time_s);  // the pieces, for a summary before the next step

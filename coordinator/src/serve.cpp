@@ -16,6 +16,7 @@
 #include <string>
 
 #include "floe/config/section.hpp"
+#include "floe/coordinator/case_file.hpp"
 #include "floe/coordinator/replay.hpp"
 #include "floe/coordinator/run.hpp"
 
@@ -40,7 +41,7 @@ namespace floe::coordinator {
 const char* const kReplayUsage =
     "  floecoupler replay TRACE --against fluid|ice [--service \"CMD ARGS\" | -- CMD ARGS...]\n"
     "                     [--tolerance X] [--set KEY=VALUE]... [--timeout-ms N] [--keep-scratch]\n"
-    "  floecoupler serve TRACE --as fluid|ice --endpoint URL [--tolerance X] [--set KEY=VALUE]...\n"
+    "  floecoupler serve TRACE --as fluid|ice --endpoint URL [--allow-remote] [--tolerance X] [--set KEY=VALUE]...\n"
     "                    [--wait S] [--timeout-ms N]\n";
 
 namespace {
@@ -144,6 +145,7 @@ int replay_command(const std::vector<std::string>& args) {
 int serve_command(const std::vector<std::string>& args) {
   ReplayOptions o;
   o.wait_for_service_s = 600;
+  bool allow_remote = false;
   bool have_role = false;
   for (std::size_t k = 0; k < args.size(); ++k) {
     const std::string& a = args[k];
@@ -160,9 +162,11 @@ int serve_command(const std::vector<std::string>& args) {
     } else if (a == "--endpoint") {
       if (!value_of(args, k, v)) return bad("serve", "--endpoint needs a URL (ipc:///tmp/x.sock, tcp://127.0.0.1:5555)");
       o.endpoint = v;
+    } else if (a == "--allow-remote") {
+      allow_remote = true;
     } else if (a.rfind("--", 0) == 0) {
       const std::string near = config::did_you_mean(
-          a, {"--as", "--endpoint", "--tolerance", "--set", "--timeout-ms", "--wait", "--keep-scratch"});
+          a, {"--as", "--endpoint", "--allow-remote", "--tolerance", "--set", "--timeout-ms", "--wait", "--keep-scratch"});
       return bad("serve", "unknown option " + a + (near.empty() ? "" : " (did you mean " + near + "?)"));
     } else if (o.trace.empty()) {
       o.trace = a;
@@ -173,6 +177,10 @@ int serve_command(const std::vector<std::string>& args) {
   if (o.trace.empty()) return bad("serve", "expected a TRACE file");
   if (!have_role) return bad("serve", "expected --as fluid or --as ice (the recorded side to stand in for)");
   if (o.endpoint.empty()) return bad("serve", "expected --endpoint URL for the live service to connect to");
+  // serve has no CURVE, and it hands the recorded case to whoever connects.
+  if (reachable_from_other_hosts(o.endpoint) && !allow_remote)
+    return bad("serve", "--endpoint " + o.endpoint + " accepts connections from other hosts; expected a loopback "
+                        "address (tcp://127.0.0.1:PORT) or ipc://, or --allow-remote on a trusted network");
   return serve_trace(o, std::cout, std::cerr);
 }
 

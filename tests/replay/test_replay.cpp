@@ -131,6 +131,45 @@ TEST(Replay, FreshServicesReproduceTheRecordingBitForBit) {
   fs::remove_all(dir);
 }
 
+// A recorded resume starts with the restore of the checkpoint it resumed from; the run keeps
+// that checkpoint (its later ones replace each other), so the trace replays.
+TEST(Replay, ARecordedResumeReplaysFromItsCheckpoint) {
+  const fs::path dir = scratch("resumed");
+  const fs::path run = dir / "run", trace = dir / "resumed.trace";
+  ASSERT_EQ(floecoupler("run " + kCase + " --out " + run.string() + kSmall + " --stop-after 10", dir / "a.log"), 0)
+      << slurp(dir / "a.log");
+  ASSERT_EQ(floecoupler("run --resume " + run.string() + " --no-progress --stop-after 10 --set run.checkpoint_every=5 "
+                        "--record " + trace.string(), dir / "b.log"),
+            0)
+      << slurp(dir / "b.log");
+  EXPECT_TRUE(fs::exists(run / "checkpoint" / "step_00000010" / "ice.bin"));
+  const fs::path log = dir / "replay.log";
+  EXPECT_EQ(floecoupler("replay " + trace.string() + " --against ice", log), 0) << slurp(log);
+  EXPECT_TRUE(contains(slurp(log), "MATCH: all ")) << slurp(log);
+  fs::remove_all(dir);
+}
+
+// Without --service, replay starts the built-in service with the recorded model: a trace of
+// the elastic ice replays against the elastic ice, not the default elastoplastic one.
+TEST(Replay, TheRecordedIceModelIsTheOneReplayed) {
+  const fs::path dir = scratch("model");
+  const fs::path trace = record(dir, " --set 'run.services.ice.command=[ice_service, --model, elastic]'", 10);
+  const fs::path log = dir / "replay.log";
+  EXPECT_EQ(floecoupler("replay " + trace.string() + " --against ice", log), 0) << slurp(log);
+  const std::string out = slurp(log);
+  EXPECT_TRUE(contains(out, "--model elastic --connect")) << out;
+  EXPECT_TRUE(contains(out, "service floe_ice/elastic")) << out;
+  EXPECT_FALSE(contains(out, "note: the trace was recorded with")) << out;
+  // Another solver than the recorded one is named, so a difference is not taken for a change.
+  EXPECT_EQ(floecoupler("replay " + trace.string() + " --against ice --service \"ice_service --model rigid\"", log), 5)
+      << slurp(log);
+  EXPECT_TRUE(contains(slurp(log), "note: the trace was recorded with floe_ice/elastic")) << slurp(log);
+  // serve hands the recorded case to whoever connects: no bind other hosts reach unless asked.
+  EXPECT_EQ(floecoupler("serve " + trace.string() + " --as fluid --endpoint tcp://0.0.0.0:5587", log), 2);
+  EXPECT_TRUE(contains(slurp(log), "accepts connections from other hosts")) << slurp(log);
+  fs::remove_all(dir);
+}
+
 // A changed ice material (applied to the recorded case before the handshake) is a mismatch:
 // exit 5, and the report names the first differing step and field, with both values, and the
 // largest difference per field.

@@ -78,6 +78,8 @@ Case load_case_text(const std::string& text, const std::string& label);
 Case load_case_text(const std::string& text, const std::string& label, const std::vector<std::string>& overrides);
 
 std::string case_hash(const std::string& text);
+// A tcp:// bind that other hosts can reach: anything but 127.x.x.x, localhost and ::1.
+bool reachable_from_other_hosts(const std::string& endpoint);
 const char* schedule_name(ScheduleKind kind);
 
 }  // namespace floe::coordinator

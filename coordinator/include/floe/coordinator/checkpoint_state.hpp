@@ -33,9 +33,9 @@ CoordinatorCheckpoint load_coordinator_checkpoint(const std::filesystem::path& f
 std::filesystem::path checkpoint_folder(const std::filesystem::path& out_dir, std::uint64_t step);
 // The previous latest is removed unless keep_every > 0 and its macro step is a multiple of it
 // (kept checkpoints let a run be branched: copy the folder, name the step in checkpoint/latest,
-// --resume the copy).
+// --resume the copy), or it is `keep`.
 void mark_latest_checkpoint(const std::filesystem::path& out_dir, const std::filesystem::path& folder,
-                            long keep_every = 0);
+                            long keep_every = 0, const std::filesystem::path& keep = {});
 std::filesystem::path latest_checkpoint(const std::filesystem::path& out_dir);  // empty if none
 
 }  // namespace floe::coordinator

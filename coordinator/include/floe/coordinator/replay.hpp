@@ -108,6 +108,8 @@ int serve_trace(const ReplayOptions& options, std::ostream& out, std::ostream& e
 struct ReplayDriverSetup {
   std::string command_name;  // "replay" or "serve", for messages
   std::vector<std::string> launch_argv;  // empty: the user starts the service
+  // The built-in service, given the recorded model (--model M of a recorded "floe_ice/M").
+  bool recorded_model = false;
 };
 int drive_session(const ReplayOptions& options, const ReplayDriverSetup& setup, std::ostream& out,
                   std::ostream& err);
