@@ -72,7 +72,7 @@ std::string earlier_run_name(const fs::path& out) {
 }
 
 // Makes the output folder or says why it cannot (bad input: exit 2, nothing left behind).
-void prepare_out_dir(const fs::path& out, bool resume) {
+void prepare_out_dir(const fs::path& out, bool resume, bool plots) {
   std::error_code ec;
   const bool existed = fs::exists(out, ec);
   fs::create_directories(out / "snapshots", ec);
@@ -88,7 +88,7 @@ void prepare_out_dir(const fs::path& out, bool resume) {
   }
   fs::remove(probe, ec);
   fs::create_directories(out / "checkpoint", ec);
-  fs::create_directories(out / "plots", ec);
+  if (plots) fs::create_directories(out / "plots", ec);
   if (!resume) {
     // A fresh run in an old folder: drop the old run's snapshots, checkpoints and summary (a
     // sweep reads a summary as the state of that folder's run).
@@ -422,8 +422,8 @@ void Run::resume_from(const fs::path& folder) {
   // bad input: the folder stays as it was (execute()).
   const auto refused = [&](const std::string& why) {
     return config::CaseError(folder.string() + ": cannot resume from this checkpoint: " + why +
-                             "; expected a checkpoint of this case (a --set that changes dx, the tank, the water or "
-                             "the floe changes the particles it holds)");
+                             "; expected a checkpoint of this case and these solvers (the same ice model; no --set "
+                             "that changes dx, the tank, the water or the floe, which changes the particles it holds)");
   };
   CoordinatorCheckpoint c;
   try {
@@ -854,7 +854,7 @@ int run_case(const RunOptions& opt) {
       c = load_case(opt.case_file, opt.overrides);
       out = opt.out_dir.empty() ? fs::path("out") / c.run.name : opt.out_dir;
     }
-    prepare_out_dir(out, !opt.resume_dir.empty());
+    prepare_out_dir(out, !opt.resume_dir.empty(), opt.plots);
     if (opt.resume_dir.empty()) write_file_atomically(out / "case.yaml", c.text);  // a resume's, once restored
   } catch (const config::CaseError& e) {
     std::cerr << "floecoupler: " << e.what() << "\n";

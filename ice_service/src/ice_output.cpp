@@ -71,8 +71,8 @@ void IceSolver::restore(std::istream& in) {
   char magic[sizeof kMagic];
   in.read(magic, sizeof magic);
   if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    throw std::runtime_error("ice checkpoint: not an ice checkpoint (bad magic); expected a file "
-                             "written by IceSolver::save");
+    throw std::runtime_error("ice checkpoint: not one of the SPH ice solver (bad magic); expected one written by "
+                             "ice_service --model elastoplastic or elastic (a rigid floe's needs --model rigid)");
   time_ = get<double>(in);
   steps_ = get<std::uint64_t>(in);
   const std::size_t n = size();
