@@ -263,8 +263,14 @@ void Run::start_peers() {
         hellos_ = bus_->accept(roles, case_.hash, case_.text, run_id,
                                std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
         break;
-      } catch (const bus::Timeout&) {
-        if (Clock::now() >= deadline) throw;
+      } catch (const bus::Timeout& e) {
+        if (Clock::now() >= deadline) {
+          if (!security.curve) throw;
+          throw bus::Timeout(std::string(e.what()) +
+                             " (with CURVE, a service given another --curve-server-key than this coordinator's public "
+                             "key, or one without CURVE, cannot connect and is not logged; one whose key is not in "
+                             "client_key_dir is)");
+        }
       }
       const std::vector<bus::Role> connected = bus_->roles();
       for (std::size_t k = 0; k < children_.size(); ++k)
