@@ -22,10 +22,7 @@ namespace floe::coordinator {
 namespace {
 
 // A probe under the floe reads the water's top beneath the ice, not a wave's elevation.
-void warn_probes_under_floe(const Case& c, std::ostream& out) {
-  const config::Section root = config::Section::parse_text(c.text, c.file);
-  const fluid::FluidConfig fc = fluid_service::config_from_case(root);
-  const ice::IceConfig ic = ice_service::config_from_case(root);
+void warn_probes_under_floe(const fluid::FluidConfig& fc, const ice::IceConfig& ic, std::ostream& out) {
   const double x0 = ic.floe.left_edge, x1 = x0 + ic.floe.length;
   for (std::size_t k = 0; k < fc.probes.size(); ++k)
     if (fc.probes[k] > x0 && fc.probes[k] < x1)
@@ -35,10 +32,7 @@ void warn_probes_under_floe(const Case& c, std::ostream& out) {
 
 // A floe placed far from its Archimedes draft falls or rises at the start: worth a word before a
 // long run (a floe dropped on purpose is still allowed).
-void note_floe_draft(const Case& c, std::ostream& out) {
-  const config::Section root = config::Section::parse_text(c.text, c.file);
-  const fluid::FluidConfig fc = fluid_service::config_from_case(root);
-  const ice::IceConfig ic = ice_service::config_from_case(root);
+void note_floe_draft(const fluid::FluidConfig& fc, const ice::IceConfig& ic, std::ostream& out) {
   const double th = ic.floe.thickness, floating = fc.depth - ic.material.density / fc.rho0 * th;
   if (std::abs(ic.floe.bottom - floating) <= 0.5 * th) return;
   out << "  note          the floe's bottom at y = " << ic.floe.bottom << " m is "
@@ -148,8 +142,11 @@ int check_case(const std::string& file, const std::vector<std::string>& override
                "                fluid.ice_interface.alpha: 0.2 (docs/coupling.md, \"A droplet on the floe needs 0.2\")\n";
     }
     if (ice && fluid) {
-      warn_probes_under_floe(c, out);
-      note_floe_draft(c, out);
+      const config::Section root = config::Section::parse_text(c.text, c.file);
+      const fluid::FluidConfig fc = fluid_service::config_from_case(root);
+      const ice::IceConfig ic = ice_service::config_from_case(root);
+      warn_probes_under_floe(fc, ic, out);
+      note_floe_draft(fc, ic, out);
       print_beam_estimate(c, out);
     }
     out << "  t_end         " << c.run.t_end_s << " s";
