@@ -125,10 +125,11 @@ TraceReader::~TraceReader() {
 
 bool TraceReader::next(TraceRecord& record) {
   if (done_) return false;
-  auto stop = [this](const std::string& why) {
+  // corrupt: the record is all there but wrong (a damaged file), not cut short.
+  auto stop = [this](const std::string& why, bool corrupt = false) {
     done_ = true;
     clean_ = false;
-    corrupt_ = why.find("corrupt") != std::string::npos;
+    corrupt_ = corrupt;
     stop_message_ = "stopped at byte " + std::to_string(offset_) + " after " + std::to_string(records_) +
                     " complete records: " + why;
     return false;
@@ -145,8 +146,8 @@ bool TraceReader::next(TraceRecord& record) {
   const auto magic = get<std::uint32_t>(at);
   const auto length = get<std::uint32_t>(at);
   const auto crc = get<std::uint32_t>(at);
-  if (magic != kRecordMagic) return stop("bad record magic (corrupt file)");
-  if (length < kHeaderBytes) return stop("record length " + std::to_string(length) + " too short (corrupt file)");
+  if (magic != kRecordMagic) return stop("bad record magic (corrupt file)", true);
+  if (length < kHeaderBytes) return stop("record length " + std::to_string(length) + " too short (corrupt file)", true);
   unsigned char header[kHeaderBytes];
   if (std::fread(header, 1, kHeaderBytes, file_) != kHeaderBytes) return stop("truncated record header");
   // A corrupt length must not make us allocate (and zero) gigabytes the file does not hold.
@@ -159,7 +160,7 @@ bool TraceReader::next(TraceRecord& record) {
   if (frame_got != frame.size())
     return stop("truncated record (" + std::to_string(frame_got) + " of " + std::to_string(frame.size()) +
                 " frame bytes)");
-  if (crc_of(header, frame) != crc) return stop("CRC mismatch (corrupt record)");
+  if (crc_of(header, frame) != crc) return stop("CRC mismatch (corrupt record)", true);
   at = header;
   record.seq = get<std::uint64_t>(at);
   record.direction = static_cast<Direction>(get<std::uint8_t>(at));

@@ -43,11 +43,8 @@ void note_floe_draft(const fluid::FluidConfig& fc, const ice::IceConfig& ic, std
 
 // A regular wave on a floe: the thin-beam estimate of its bending against its strength, so a
 // user sees before a long run whether the wave should break it (docs/ice-model.md).
-void print_beam_estimate(const Case& c, std::ostream& out) {
-  const config::Section root = config::Section::parse_text(c.text, c.file);
-  const fluid::FluidConfig fc = fluid_service::config_from_case(root);
+void print_beam_estimate(const Case& c, const fluid::FluidConfig& fc, const ice::IceConfig& ic, std::ostream& out) {
   if (fc.wavemaker.type != fluid::WavemakerType::regular) return;
-  const ice::IceConfig ic = ice_service::config_from_case(root);
   // The floe as built (whole particles), which is what the run bends.
   const double th = ic.floe.built_thickness(ic.dx);
   const ice::FloatingBeam beam{ic.material.youngs_modulus, ic.material.poisson_ratio, th,
@@ -123,7 +120,9 @@ int check_case(const std::string& file, const std::vector<std::string>& override
     if (ice && fluid) out << "  n             " << choice.n << " ice sub-steps per fluid step\n";
     out << (fluid ? "  dt_f          " : "  macro step    ") << choice.dt_fluid << " s\n";
     if (ice && fluid) {
-      const auto fc = fluid_service::config_from_case(config::Section::parse_text(c.text, c.file));
+      const config::Section root = config::Section::parse_text(c.text, c.file);
+      const fluid::FluidConfig fc = fluid_service::config_from_case(root);
+      const ice::IceConfig ic = ice_service::config_from_case(root);
       const double alpha = fc.interface_alpha();
       out << "  interface     Monaghan alpha " << alpha << " at the fluid-ice pairs (Eq. 18b)\n";
       // docs/coupling.md, "Water stranded on the floe": a 2 x 3 column grew at n = 6, not at n = 4
@@ -140,14 +139,9 @@ int check_case(const std::string& file, const std::vector<std::string>& override
         out << "  warning       a solitary or focused wave with a fluid-ice alpha below 0.2: the droplets it leaves on\n"
                "                the floe's top grow at the fluid's step until the run fails; set\n"
                "                fluid.ice_interface.alpha: 0.2 (docs/coupling.md, \"A droplet on the floe needs 0.2\")\n";
-    }
-    if (ice && fluid) {
-      const config::Section root = config::Section::parse_text(c.text, c.file);
-      const fluid::FluidConfig fc = fluid_service::config_from_case(root);
-      const ice::IceConfig ic = ice_service::config_from_case(root);
       warn_probes_under_floe(fc, ic, out);
       note_floe_draft(fc, ic, out);
-      print_beam_estimate(c, out);
+      print_beam_estimate(c, fc, ic, out);
     }
     out << "  t_end         " << c.run.t_end_s << " s";
     if (c.run.depth_m > 0) out << " (" << c.run.t_end_s / c.run.time_unit_s() << " sqrt(D/g))";

@@ -606,9 +606,8 @@ int replay_trace(const ReplayOptions& opt, std::ostream& out, std::ostream& err)
   ReplayDriverSetup setup;
   setup.command_name = "replay";
   setup.launch_argv = o.service_command;
-  // A bare built-in name (`--service "ice_service --model rigid"`) is the one next to us.
-  if (!setup.launch_argv.empty() && setup.launch_argv[0].find('/') == std::string::npos)
-    setup.launch_argv[0] = find_service_executable(setup.launch_argv[0]);
+  // A bare name (`--service "ice_service --model rigid"`) finds the one next to us: ChildProcess
+  // puts this program's folder first on the service's PATH.
   if (setup.launch_argv.empty()) {
     setup.launch_argv.push_back(find_service_executable(o.role == v1::FLUID ? "fluid_service" : "ice_service"));
     setup.recorded_model = true;

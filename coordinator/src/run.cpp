@@ -194,8 +194,8 @@ class Run {
   std::string ended_by_;  // the run.stop_* key that ended the run before t_end, if one did
   double next_output_s_ = 0.0;
   std::string last_checkpoint_ = "none";
-  bool resumed_ = false;
-  fs::path resumed_from_;  // the checkpoint a --resume started from  // --resume: the checkpoint is restored (before that, the folder is left alone)
+  bool resumed_ = false;   // --resume: the checkpoint is restored (before that, the folder is left alone)
+  fs::path resumed_from_;  // the checkpoint a --resume started from
   double handler_seconds_ = 0.0;  // snapshots and checkpoints: the services' work, not messaging
   // The wall of the macro-step loop and the solvers' own step time within it, so that the cost
   // of a mode can be told from its set-up.
