@@ -191,11 +191,12 @@ def snapshot_figure(name, time, fl, ic, event=""):
     return fig
 
 
-def plot_series(out, name, ts, columns, ylabel, title, filename, labels=None, counts=False):
-    """One panel of time series; counts: integer ticks, and each line dashed differently so
-    that equal counts (pieces and fragments, often) stay visible on top of each other."""
+def series_figure(name, ts, columns, ylabel, title, labels=None, counts=False):
+    """One panel of time series, titled with the case and the time span; None without the
+    columns. counts: integer ticks, and each line dashed differently so that equal counts
+    (pieces and fragments, often) stay visible on top of each other."""
     cols = [c for c in columns if c in ts]
-    if not cols or "t_s" not in ts:
+    if not cols or "t_s" not in ts or not len(ts["t_s"]):
         return None
     fig, ax = plt.subplots(figsize=(8, 3.5))
     styles = ("-", "--", ":")
@@ -206,10 +207,18 @@ def plot_series(out, name, ts, columns, ylabel, title, filename, labels=None, co
         ax.yaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
     ax.set_xlabel("t [s]")
     ax.set_ylabel(ylabel)
-    ax.set_title(f"{name}: {title}")
+    t = ts["t_s"]
+    ax.set_title(f"{name}: {title}, t = {t[0]:.3g} to {t[-1]:.4g} s")
     if len(cols) > 1:
         ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
+    return fig
+
+
+def plot_series(out, name, ts, columns, ylabel, title, filename, labels=None, counts=False):
+    fig = series_figure(name, ts, columns, ylabel, title, labels, counts)
+    if fig is None:
+        return None
     path = os.path.join(out, "plots", filename)
     fig.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(fig)

@@ -30,8 +30,11 @@ import platform
 import sys
 
 EXPERIMENT = {"case_a": 1.625, "case_b": 0.875}          # Wang et al. (2000), Table 2 (by D)
-PAPER = {"case_a": 1.5675, "case_b": 0.9125, "case_a_no_treatment": 1.462,  # Table 2, Section 5.1.5
-         "case_a_surface_strength_no_treatment": 1.462}
+PAPER = {"case_a": 1.5675, "case_b": 0.9125, "case_a_no_treatment": 1.462}  # Table 2, Section 5.1.5
+# Variants of how this code models the paper's run (the strength's reading, the floe's place in a
+# shorter tank, the piston's 2-omega stroke) compare with the paper's value for that run; the
+# paper gives none for its run without separation.
+MODELLING_VARIANTS = ("_surface_strength", "_beat_phase", "_second_order")
 REGULAR = ("case_a", "case_b", "case_a_surface_strength", "case_b_surface_strength", "case_a_no_treatment",
            "case_a_surface_strength_no_treatment", "case_b_no_separation", "case_b_surface_strength_beat_phase",
            "case_b_surface_strength_second_order")
@@ -56,7 +59,7 @@ SEPARATION = (("case_b", "case_b_no_separation"), ("solitary_h030", "solitary_h0
 SUMMARY_KEYS = ("status", "depth_m", "fracture_length_over_D", "pieces", "piece_lengths_m",
                 "fracture_events", "t_end_nd", "wall_seconds", "fragments", "max_plastic_strain",
                 "breaking_point_over_D", "t_end_s", "cracks", "through_cracks", "pieces_by_cracks",
-                "piece_lengths_by_cracks_m")
+                "piece_lengths_by_cracks_m", "floe_length_m")
 
 
 def base_case(name):
@@ -194,11 +197,38 @@ def pieces_text(summary):
     return f"{summary.get('pieces')}" + (f" ({by_cracks} by cracks)" if by_cracks is not None else "")
 
 
+def parted_lengths(summary):
+    """The lengths (m) of the pieces the separation test parted, along the floe as it lay at t = 0.
+    A summary without floe_length_m was written before the coordinator's lengths partitioned the
+    floe (session 22): each piece's span plus a spacing, which counts a slanted crack's overlap
+    twice. Those are recomputed from the piece boundaries (fracture events) and the floe's length
+    (the sum of the lengths by cracks, which always partitioned it)."""
+    lengths = summary.get("piece_lengths_m") or []
+    if summary.get("floe_length_m") is not None or len(lengths) < 2:
+        return lengths
+    bounds = sorted(e["along_m"] for e in summary.get("fracture_events") or [])
+    floe = sum(summary.get("piece_lengths_by_cracks_m") or [])
+    if len(bounds) != len(lengths) - 1 or not floe > bounds[-1]:
+        return lengths
+    edges = [0.0] + bounds + [floe]
+    return [b - a for a, b in zip(edges, edges[1:])]
+
+
+def size_text(d):
+    """A run's resolution and tank, e.g. "D/80, 16 D"; "" when the digest has neither."""
+    parts = []
+    if d.get("dx_over_D"):
+        parts.append(f"D/{1 / d['dx_over_D']:.0f}")
+    if d.get("tank_over_D"):
+        parts.append(f"{fmt(d['tank_over_D'])} D")
+    return ", ".join(parts)
+
+
 def focused_cells(summary, focus):
     """Piece lengths, the cracks through the thickness and the focus's place, all / D, and the
     crack nearest the focus (its distance, + down-wave), as the focused table's middle cells."""
     depth = summary.get("depth_m") or 0.4
-    parted = summary.get("piece_lengths_m") or []
+    parted = parted_lengths(summary)
     lengths = parted if len(parted) >= 2 else summary.get("piece_lengths_by_cracks_m") or parted
     # As the coordinator counts them (CrackTracker::counts): dated through the thickness, not a
     # chip at the floe's ends.
@@ -216,7 +246,7 @@ def first_piece_length(summary):
     """(length / D of the up-wave piece, its kind): parted by the separation test, else cut off
     by the first crack through the thickness (" (through crack)"); (None, "") while the floe is whole."""
     depth = summary.get("depth_m") or 0.4
-    parted = summary.get("piece_lengths_m") or []
+    parted = parted_lengths(summary)
     if len(parted) >= 2:
         return parted[0] / depth, ""
     by_cracks = summary.get("piece_lengths_by_cracks_m") or []
@@ -512,9 +542,16 @@ def fracture_length(summary, d):
     return (bp, " (crack)") if bp is not None else (None, "")
 
 
+def paper_value(name):
+    """The paper's fracture length / D for this run, or None."""
+    for variant in MODELLING_VARIANTS:
+        name = name.replace(variant, "")
+    return PAPER.get(name)
+
+
 def regular_row(name, d):
     base = base_case(name)
-    exp, pap = EXPERIMENT.get(base), PAPER.get(name)
+    exp, pap = EXPERIMENT.get(base), paper_value(name)
     s = (d or {}).get("summary")
     if s is None:
         return (f"| {name} | | | missing | {fmt(exp)} | | {fmt(pap)} | | | {yield_text(d, exp)} | "
@@ -780,16 +817,17 @@ def main():
     lines += linear_theory_lines(a.cases)
     lines += min_height_lines(a.cases)
     lines += ["", "## Solitary waves: first piece length (Section 5.2, Fig. 19)", "",
-              "| H / D | pieces (by cracks through the thickness) | first piece length / D (through crack: cut off by a "
+              "| H / D | dx, tank | pieces (by cracks through the thickness) | first piece length / D (through crack: cut off by a "
               "crack through the thickness, pieces not apart yet) | largest plastic strain, last snapshot: x / D, eps_p at t / sqrt(D/g) | status |",
-              "|---|---|---|---|---|"]
+              "|---|---|---|---|---|---|"]
     for name, h in SOLITARY:
         s = (best[name] or {}).get("summary")
         if s is None:
-            lines.append(f"| {h} | | missing | | {progress_text(best[name]) or 'not run'} |")
+            lines.append(f"| {h} | {size_text(best[name] or {})} | missing | | | {progress_text(best[name]) or 'not run'} |")
             continue
         lf, kind = first_piece_length(s)
-        lines.append(f"| {h} | {pieces_text(s)} | {fmt(lf)}{kind} | {crack_text(best[name])} | {status_text(s)} |")
+        lines.append(f"| {h} | {size_text(best[name])} | {pieces_text(s)} | {fmt(lf)}{kind} | {crack_text(best[name])} | "
+                     f"{status_text(s)} |")
     lines += solitary_linear_lines(a.cases, best)
     lines += ["", "## Separation model (Section 5.1.6, Fig. 17)", "",
               "Each pair is one case with the separation model (Eq. 40 breaks a stretched bond) and without it "
@@ -820,14 +858,14 @@ def main():
               "the reduced profile's 14.75 D (the floe 4 D from the paddle, the focus at its middle at t = 38) since session 19, "
               "21 D before it (the floe at 8 D, the focus at t = 46, its group cut by the paddle's ramp; "
               "tools/focused_tank_geometry.py, docs/validation-notes.md, session 19).", "",
-              "| A_f / D | tank | pieces (by cracks through the thickness) | piece lengths / D (by cracks where none parted) "
+              "| A_f / D | dx, tank | pieces (by cracks through the thickness) | piece lengths / D (by cracks where none parted) "
               "| cracks through the thickness at x / D | focus at x / D | nearest crack to the focus / D (+: down-wave of it) | status |",
               "|---|---|---|---|---|---|---|---|"]
     for name, af in FOCUSED:
         d = best[name] or {}
         s = d.get("summary")
         status = status_text(s) if s else progress_text(best[name]) or "not run"
-        tank = f"{fmt(d['tank_over_D'])} D" if d.get("tank_over_D") else ""
+        tank = size_text(d)
         if not s:
             lines.append(f"| {af} | {tank} | missing | | | | | {status} |")
             continue

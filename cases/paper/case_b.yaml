@@ -53,7 +53,7 @@ ice:
   floe:
     length: 2.0 D
     thickness: 0.05 D
-    left_edge: 29 D       # chosen: the paper's figures show the floe from x = 29 to 33 D
+    left_edge: 29 D       # chosen: as case A, whose floe the paper's figures show from x = 29 to 33 D; this 2 D floe spans 29-31 D
     bottom: 0.9555 D      # chosen: the Archimedes draft 0.89 th below the still water level
   separation: true          # Section 4.6
   damping:                  # chosen: settle the floe before the first wave arrives (PHYSICS.md)

@@ -38,7 +38,7 @@ fluid:
     type: focused           # 29 equal-amplitude linear components (Section 5.3, Ma 2007)
     amplitude: 0.1 D
     x_focus: 25 D
-    t_focus: 95 sqrt(D/g)   # focus at t = 100 counted from the paddle's start at t = 5
+    t_focus: 95 sqrt(D/g)   # counted from start_time (below, 5): the focus is at the paper's t = 100
     components: 29
     f_min: 0.6              # chosen: Hz (0.121 / sqrt(D/g)), band of Baldock et al. (1996)-like
     f_max: 1.2              # groups at D = 0.4 m (1.2 Hz: 0.242 / sqrt(D/g))

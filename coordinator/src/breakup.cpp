@@ -78,18 +78,25 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
   std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& c) {
     return a.a0 != c.a0 ? a.a0 < c.a0 : a.b0 != c.b0 ? a.b0 > c.b0 : a.now.piece < c.now.piece;
   });
-  std::vector<Span> across;
+  std::vector<Span*> across;  // into spans, which no longer grows
   for (auto& sp : spans)
-    if (across.empty() || sp.b0 > across.back().b0) {
+    if (across.empty() || sp.b0 > across.back()->b0) {
       sp.now.across = true;
-      across.push_back(sp);
+      across.push_back(&sp);
     }
+  const double half = 0.5 * dx();
+  for (std::size_t k = 0; k < across.size(); ++k) {
+    Span& sp = *across[k];
+    const double from = k == 0 ? sp.a0 - half : 0.5 * (across[k - 1]->b0 + sp.a0);
+    const double to = k + 1 == across.size() ? sp.b0 + half : 0.5 * (sp.b0 + across[k + 1]->a0);
+    sp.now.length_along_m = to - from;
+  }
   pieces_.clear();
   for (const auto& sp : spans) pieces_.push_back(sp.now);
   std::sort(pieces_.begin(), pieces_.end(),
             [](const PieceExtent& a, const PieceExtent& c) { return a.x_min < c.x_min; });
   for (std::size_t k = 1; k < across.size(); ++k) {
-    const Span &left = across[k - 1], &right = across[k];
+    const Span &left = *across[k - 1], &right = *across[k];
     const double along = 0.5 * (left.b0 + right.a0) - edge_x_;
     const double x = 0.5 * (left.now.x_max + right.now.x_min);
     const bool known = std::any_of(events_.begin(), events_.end(),

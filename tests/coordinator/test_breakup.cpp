@@ -113,6 +113,34 @@ TEST(Breakup, ParticlesCrushedOffACornerAreNoCrack) {
   EXPECT_NEAR(lengths[1], 0.40, 1e-12);
 }
 
+// A crack that runs slanted through the thickness: the bottom row parts at 0.60 m, the top at
+// 0.62 m, so the pieces' ranges overlap. Their lengths still add up to the floe's, the crack
+// between them in the middle of the slant.
+TEST(Breakup, PieceLengthsAddUpToTheFloeAcrossASlantedCrack) {
+  floe::coordinator::BreakupTracker t;
+  floe::v1::IceStepReply two_rows;
+  for (int k = 0; k < 200; ++k) {
+    two_rows.mutable_ice()->add_id(k);
+    two_rows.mutable_ice()->add_x(0.005 + 0.01 * (k % 100));
+    two_rows.mutable_ice()->add_y(k < 100 ? 1.0 : 1.01);
+    two_rows.add_piece_of(0);
+  }
+  t.start(two_rows, 0.01);
+  EXPECT_NEAR(t.floe_length_m(), 1.0, 1e-12);
+  for (int k = 0; k < 200; ++k)
+    if (k % 100 >= (k < 100 ? 60 : 62)) two_rows.set_piece_of(k, 1);
+  const auto added = t.update(two_rows, 1.0);
+  ASSERT_EQ(added.size(), 1u);
+  EXPECT_NEAR(added[0].along_m, 0.61, 1e-12);
+  std::vector<double> lengths;
+  for (const auto& p : t.pieces())
+    if (p.across) lengths.push_back(t.length_along(p));
+  ASSERT_EQ(lengths.size(), 2u);
+  EXPECT_NEAR(lengths[0], 0.61, 1e-12);
+  EXPECT_NEAR(lengths[1], 0.39, 1e-12);
+  EXPECT_NEAR(lengths[0] + lengths[1], t.floe_length_m(), 1e-12);  // the overlap counted once
+}
+
 // The pieces swapped places in the tank (the up-wave one drifted past the other): the crack is
 // still where it was in the floe.
 TEST(Breakup, ACrackStaysWhereItIsInTheFloeWhenThePiecesSwap) {

@@ -234,7 +234,12 @@ TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
   char comma = 0;
   in >> a >> comma >> b;
   EXPECT_GT(std::min(a, b), 0.3) << "a piece of " << std::min(a, b) << " m";
-  EXPECT_NEAR(a + b, 1.0, 0.02);
+  // The pieces share the floe between them, the crack in the middle of its slant (a slanted
+  // crack's overlap once counted twice).
+  EXPECT_NEAR(a + b, 1.0, 1e-9);
+  const auto floe_length = summary.find("\"floe_length_m\": ");
+  ASSERT_NE(floe_length, std::string::npos) << summary;
+  EXPECT_NEAR(std::stod(summary.substr(floe_length + 17)), 1.0, 1e-9);
   // By the paper's strain indicator the first crack through the thickness is the one that parted
   // the pieces; later cracks through it may not have parted yet, so there are at least as many.
   const auto crack = summary.find("\"crack_fracture_length_m\": ");

@@ -93,6 +93,13 @@ class PlotRun(unittest.TestCase):
         labels = [a.get_xlabel() for a in fig.axes[2:]]
         self.assertEqual(labels, ["fluid pressure p [kPa]", "accumulated plastic strain [-]"])
 
+    def test_a_time_series_is_titled_with_the_case_and_its_time_span(self):
+        ts = plot_run.read_timeseries(self.out)
+        fig = plot_run.series_figure("case_x", ts, ["heave_m"], "heave [m]", "heave of the floe's middle")
+        self.assertEqual(fig.axes[0].get_title(), "case_x: heave of the floe's middle, t = 0 to 1.9 s")
+        self.assertEqual((fig.axes[0].get_xlabel(), fig.axes[0].get_ylabel()), ("t [s]", "heave [m]"))
+        self.assertIsNone(plot_run.series_figure("case_x", ts, ["no_such_column"], "-", "-"))
+
     def test_probes_are_named_by_their_x(self):
         self.assertEqual(plot_run.probe_labels(self.out),
                          {"fluid_eta_0_m": "probe 0 at x = 10 D", "fluid_eta_1_m": "probe 1 at x = 2.5 m",

@@ -284,9 +284,9 @@ class ValidationReport(SyntheticRuns):
         solitary("solitary_h0225", {"pieces": 1, "piece_lengths_m": [1.5], "pieces_by_cracks": 1,
                                     "piece_lengths_by_cracks_m": [1.5]})
         self.rerun()
-        self.assertEqual(self.row("0.3")[1:3], ["2 (2 by cracks)", "1.25"])
-        self.assertEqual(self.row("0.15")[1:3], ["1 (2 by cracks)", "1.5 (through crack)"])
-        self.assertEqual(self.row("0.225")[1:3], ["1 (1 by cracks)", "-"])
+        self.assertEqual(self.row("0.3")[1:4], ["", "2 (2 by cracks)", "1.25"])
+        self.assertEqual(self.row("0.15")[1:4], ["", "1 (2 by cracks)", "1.5 (through crack)"])
+        self.assertEqual(self.row("0.225")[1:4], ["", "1 (1 by cracks)", "-"])
 
     def test_focused_cracks_are_placed_against_the_focus(self):
         f = os.path.join(self.runs, "focused_a010")
@@ -305,6 +305,26 @@ class ValidationReport(SyntheticRuns):
         self.rerun()
         self.assertEqual(self.row("0.1")[1:7], ["", "1 (3 by cracks)", "1.2, 1.05, 1.5", "1.2, 2.25", "2", "+0.25"])
         self.assertEqual(self.row("0.05")[1:], ["", "missing", "", "", "", "", "not run"])
+
+    def test_focused_piece_lengths_add_up_to_the_floe_in_a_digest_written_before_they_did(self):
+        # Session 21's digest of focused_a0075: its pieces' spans overlap at slanted cracks (3.76 D
+        # for a 3.75 D floe). From the boundaries, 0.39 and 0.785 m, and the floe's 1.5 m instead.
+        def run(name, summary):
+            os.makedirs(os.path.join(self.runs, name))
+            with open(os.path.join(self.runs, name, "summary.json"), "w") as out:
+                json.dump(dict({"status": "completed", "depth_m": 0.4, "t_end_nd": 44.0, "pieces": 3,
+                                "fracture_events": [{"t_s": 7.9, "x_m": 2.0, "along_m": 0.785},
+                                                    {"t_s": 7.5, "x_m": 1.99, "along_m": 0.39}],
+                                "pieces_by_cracks": 3, "piece_lengths_by_cracks_m": [0.39, 0.397, 0.713]},
+                               **summary), out)
+        run("focused_a0075", {"piece_lengths_m": [0.39, 0.4, 0.715]})
+        with open(os.path.join(self.runs, "focused_a0075", "case.yaml"), "w") as out:
+            out.write("units: {D: 0.4}\nfluid:\n  dx: 0.0125 D\n  tank: {length: 14.75 D}\n")
+        # A summary with floe_length_m has lengths that partition the floe already: kept as written.
+        run("focused_a010", {"piece_lengths_m": [0.4, 0.38, 0.72], "floe_length_m": 1.5})
+        self.rerun()
+        self.assertEqual(self.row("0.075")[1:4], ["D/80, 14.75 D", "3 (3 by cracks)", "0.975, 0.988, 1.79"])
+        self.assertEqual(self.row("0.1")[3], "1, 0.95, 1.8")
 
     def test_the_separation_pairs_give_the_opening_at_the_first_fracture_of_the_run_with_the_model(self):
         # A floe of 10 x 2 particles, dx = 0.1 m, from x = 0: with the model it parted at 0.5 m
@@ -386,7 +406,7 @@ class ValidationReport(SyntheticRuns):
         self.assertEqual(r[3], "-")
         self.assertEqual(r[-1], "completed to t = 58 sqrt(D/g), no piece boundary")
 
-    def test_a_variant_is_compared_with_its_base_cases_experiment(self):
+    def test_a_variant_is_compared_with_its_base_cases_experiment_and_the_papers_run(self):
         v = os.path.join(self.runs, "case_b_surface_strength")
         os.makedirs(v)
         with open(os.path.join(v, "summary.json"), "w") as f:
@@ -397,7 +417,9 @@ class ValidationReport(SyntheticRuns):
         with open(out) as f:
             self.text = f.read()
         r = self.row("case_b_surface_strength")
-        self.assertEqual(r[3:8], ["0.9", "0.875", "2.9%", "-", "-"])  # the paper ran no such variant
+        # The paper's case B is the run this variant models: 0.9 against its 0.9125.
+        self.assertEqual(r[3:8], ["0.9", "0.875", "2.9%", "0.9125", "1.4%"])
+        self.assertEqual(self.row("case_b_no_separation")[6:8], ["-", "-"])  # the paper gives no value
         self.assertIn("_surface_strength: ice.material.flexural_strength_at=surface", self.text)
 
 

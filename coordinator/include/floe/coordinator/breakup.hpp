@@ -17,6 +17,11 @@ struct PieceExtent {
   double x_min = 0.0, x_max = 0.0;          // where its particles are now (tank x)
   double along_min = 0.0, along_max = 0.0;  // where they were at t = 0, from the up-wave edge
   std::size_t particles = 0;
+  // Its length along the floe as it lay at t = 0, for a piece across it: from the crack (or edge)
+  // before it to the crack (or edge) after it, each crack at the middle of the gap between the
+  // neighbours' ranges. So the pieces' lengths add up to the floe's even where a crack runs
+  // slanted through the thickness and the neighbours' ranges overlap.
+  double length_along_m = 0.0;
   // A piece across the floe: one whose range at t = 0 is not inside another's. A particle
   // crushed off a corner or a chip off a face is a fragment, not a piece.
   bool across = false;
@@ -38,9 +43,12 @@ class BreakupTracker {
 
   const std::vector<PieceExtent>& pieces() const { return pieces_; }  // every fragment, by x_min
   std::size_t pieces_across() const;  // the floe's pieces (Fig. 22's N_f), chips left out
-  // A piece's length along the floe as it lay at t = 0: its particles' span plus one spacing
-  // (each outer particle holds half a spacing beyond its centre), so a tilted piece keeps it.
-  double length_along(const PieceExtent& p) const { return p.along_max - p.along_min + dx(); }
+  // A piece's length along the floe as it lay at t = 0, so a tilted piece keeps it: a piece
+  // across the floe's share of it (PieceExtent::length_along_m); a fragment's span plus one
+  // spacing (each outer particle holds half a spacing beyond its centre).
+  double length_along(const PieceExtent& p) const {
+    return p.across ? p.length_along_m : p.along_max - p.along_min + dx();
+  }
   // The whole floe's length as it lay at t = 0; NaN when its initial positions are not known.
   double floe_length_m() const;
   const std::vector<FractureEvent>& events() const { return events_; }
