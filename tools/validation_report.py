@@ -206,10 +206,10 @@ def parted_lengths(summary):
     lengths = summary.get("piece_lengths_m") or []
     if summary.get("floe_length_m") is not None or len(lengths) < 2:
         return lengths
-    bounds = sorted(e["along_m"] for e in summary.get("fracture_events") or [])
+    bounds = sorted(e.get("along_m") for e in summary.get("fracture_events") or [] if e.get("along_m") is not None)
     floe = sum(summary.get("piece_lengths_by_cracks_m") or [])
-    if len(bounds) != len(lengths) - 1 or not floe > bounds[-1]:
-        return lengths
+    if len(bounds) != len(lengths) - 1 or not bounds or not floe > bounds[-1]:
+        return lengths  # boundaries merged or not recorded: the lengths as written
     edges = [0.0] + bounds + [floe]
     return [b - a for a, b in zip(edges, edges[1:])]
 

@@ -610,8 +610,7 @@ void Run::write_summary(const std::string& status, const std::string& error) {
             [](const PieceExtent& a, const PieceExtent& b) { return a.along_min < b.along_min; });
   for (const auto& p : across) lengths.push(Json::number(breakup_.length_along(p)));
   j.set("piece_lengths_m", std::move(lengths));
-  const double floe_length = peers_.ice ? breakup_.floe_length_m() : NAN;
-  j.set("floe_length_m", std::isfinite(floe_length) ? Json::number(floe_length) : Json::number(NAN));
+  j.set("floe_length_m", Json::number(peers_.ice ? breakup_.floe_length_m() : NAN));  // NaN: null
   j.set("max_plastic_strain", Json::number(peers_.ice ? state_.ice.max_plastic_strain() : 0.0));
   j.set("max_plastic_strain_away_from_ends", Json::number(peers_.ice ? max_plastic_strain_away_from_ends() : 0.0));
   // The paper measures the fracture length to the breaking point, where the accumulated plastic
