@@ -26,6 +26,26 @@ floe::v1::IceStepReply beam(const std::vector<int>& cuts, double lift = 0.0, dou
   r.set_pieces(static_cast<unsigned>(cuts.size() + 1));
   return r;
 }
+
+// The lengths along the floe of the pieces across it, by where they lie now.
+std::vector<double> lengths_across(const floe::coordinator::BreakupTracker& t) {
+  std::vector<double> lengths;
+  for (const auto& p : t.pieces())
+    if (p.across) lengths.push_back(t.length_along(p));
+  return lengths;
+}
+
+// Two rows of 100 particles, 0.01 m apart, one piece: ids 0-99 the bottom row, 100-199 the top.
+floe::v1::IceStepReply two_row_floe() {
+  floe::v1::IceStepReply r;
+  for (int k = 0; k < 200; ++k) {
+    r.mutable_ice()->add_id(k);
+    r.mutable_ice()->add_x(0.005 + 0.01 * (k % 100));
+    r.mutable_ice()->add_y(k < 100 ? 1.0 : 1.01);
+    r.add_piece_of(0);
+  }
+  return r;
+}
 }  // namespace
 
 TEST(Breakup, EventsAndFractureLength) {
@@ -73,13 +93,7 @@ TEST(Breakup, FractureLengthIsAlongTheFloeWhenItHasDrifted) {
 // pairing by current x put a "crack" in the middle of an unbroken floe.
 TEST(Breakup, ParticlesCrushedOffACornerAreNoCrack) {
   floe::coordinator::BreakupTracker t;
-  floe::v1::IceStepReply two_rows;
-  for (int k = 0; k < 200; ++k) {
-    two_rows.mutable_ice()->add_id(k);
-    two_rows.mutable_ice()->add_x(0.005 + 0.01 * (k % 100));
-    two_rows.mutable_ice()->add_y(k < 100 ? 1.0 : 1.01);
-    two_rows.add_piece_of(0);
-  }
+  auto two_rows = two_row_floe();
   t.start(two_rows, 0.01);
   auto chipped = two_rows;
   chipped.set_piece_of(100, 100);  // the top particle over the up-wave edge
@@ -105,9 +119,7 @@ TEST(Breakup, ParticlesCrushedOffACornerAreNoCrack) {
       chipped.mutable_ice()->set_y(k, chipped.ice().y(k) + 0.866 * d);
     }
   t.update(chipped, 2.5);
-  std::vector<double> lengths;
-  for (const auto& p : t.pieces())
-    if (p.across) lengths.push_back(t.length_along(p));
+  const auto lengths = lengths_across(t);
   ASSERT_EQ(lengths.size(), 2u);
   EXPECT_NEAR(lengths[0], 0.60, 1e-12);
   EXPECT_NEAR(lengths[1], 0.40, 1e-12);
@@ -118,23 +130,15 @@ TEST(Breakup, ParticlesCrushedOffACornerAreNoCrack) {
 // between them in the middle of the slant.
 TEST(Breakup, PieceLengthsAddUpToTheFloeAcrossASlantedCrack) {
   floe::coordinator::BreakupTracker t;
-  floe::v1::IceStepReply two_rows;
-  for (int k = 0; k < 200; ++k) {
-    two_rows.mutable_ice()->add_id(k);
-    two_rows.mutable_ice()->add_x(0.005 + 0.01 * (k % 100));
-    two_rows.mutable_ice()->add_y(k < 100 ? 1.0 : 1.01);
-    two_rows.add_piece_of(0);
-  }
-  t.start(two_rows, 0.01);
+  auto slanted = two_row_floe();
+  t.start(slanted, 0.01);
   EXPECT_NEAR(t.floe_length_m(), 1.0, 1e-12);
   for (int k = 0; k < 200; ++k)
-    if (k % 100 >= (k < 100 ? 60 : 62)) two_rows.set_piece_of(k, 1);
-  const auto added = t.update(two_rows, 1.0);
+    if (k % 100 >= (k < 100 ? 60 : 62)) slanted.set_piece_of(k, 1);
+  const auto added = t.update(slanted, 1.0);
   ASSERT_EQ(added.size(), 1u);
   EXPECT_NEAR(added[0].along_m, 0.61, 1e-12);
-  std::vector<double> lengths;
-  for (const auto& p : t.pieces())
-    if (p.across) lengths.push_back(t.length_along(p));
+  const auto lengths = lengths_across(t);
   ASSERT_EQ(lengths.size(), 2u);
   EXPECT_NEAR(lengths[0], 0.61, 1e-12);
   EXPECT_NEAR(lengths[1], 0.39, 1e-12);
