@@ -130,8 +130,10 @@ DamBreakErrors run_dam_break() {
     zs.push_back(front());
     e.worst_over_ritter = std::max(e.worst_over_ritter, zs.back() - (1.0 + 2.0 * ts.back()));
   }
-  std::ifstream csv(std::string(FLOE_SHARED_DIR) + "/validation/dam_break_front.csv");
-  EXPECT_TRUE(csv) << "validation/dam_break_front.csv";
+  const std::string published = std::string(FLOE_SHARED_DIR) + "/validation/dam_break_front.csv";
+  std::ifstream csv(published);
+  EXPECT_TRUE(csv) << published << ": not found; the published fronts (Martin & Moyce 1952, Koshizuka & "
+                   << "Oka 1996) are read from shared/validation beside the checkout";
   std::string line;
   while (std::getline(csv, line)) {
     if (line.empty() || line[0] == '#' || line.rfind("set", 0) == 0) continue;
