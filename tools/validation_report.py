@@ -62,11 +62,16 @@ SUMMARY_KEYS = ("status", "depth_m", "fracture_length_over_D", "pieces", "piece_
                 "piece_lengths_by_cracks_m", "floe_length_m")
 
 
-def base_case(name):
-    """case_b_no_separation, case_b_surface_strength_beat_phase -> case_b."""
-    for variant in ("_no_treatment", "_no_separation", "_beat_phase", "_second_order", "_surface_strength"):
+def without(name, variants):
+    """The run name with each of the variants' suffixes taken out."""
+    for variant in variants:
         name = name.replace(variant, "")
     return name
+
+
+def base_case(name):
+    """case_b_no_separation, case_b_surface_strength_beat_phase -> case_b."""
+    return without(name, ("_no_treatment", "_no_separation") + MODELLING_VARIANTS)
 
 
 def load(runs, name):
@@ -544,9 +549,7 @@ def fracture_length(summary, d):
 
 def paper_value(name):
     """The paper's fracture length / D for this run, or None."""
-    for variant in MODELLING_VARIANTS:
-        name = name.replace(variant, "")
-    return PAPER.get(name)
+    return PAPER.get(without(name, MODELLING_VARIANTS))
 
 
 def regular_row(name, d):
@@ -865,11 +868,11 @@ def main():
         d = best[name] or {}
         s = d.get("summary")
         status = status_text(s) if s else progress_text(best[name]) or "not run"
-        tank = size_text(d)
+        size = size_text(d)
         if not s:
-            lines.append(f"| {af} | {tank} | missing | | | | | {status} |")
+            lines.append(f"| {af} | {size} | missing | | | | | {status} |")
             continue
-        lines.append(f"| {af} | {tank} | {pieces_text(s)} | {focused_cells(s, d.get('focus_along_over_D'))} | {status} |")
+        lines.append(f"| {af} | {size} | {pieces_text(s)} | {focused_cells(s, d.get('focus_along_over_D'))} | {status} |")
     lines += focused_linear_lines(a.cases)
     shown = [d for d in best.values() if d]
     if shown:

@@ -84,11 +84,14 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
       sp.now.across = true;
       across.push_back(&sp);
     }
+  // The crack before across[k], k >= 1: the middle of the gap between the neighbours' ranges at
+  // t = 0, which is where a piece ends, the next begins, and the fracture event lies.
+  const auto cut_before = [&](std::size_t k) { return 0.5 * (across[k - 1]->b0 + across[k]->a0); };
   const double half = 0.5 * dx();
   for (std::size_t k = 0; k < across.size(); ++k) {
     Span& sp = *across[k];
-    const double from = k == 0 ? sp.a0 - half : 0.5 * (across[k - 1]->b0 + sp.a0);
-    const double to = k + 1 == across.size() ? sp.b0 + half : 0.5 * (sp.b0 + across[k + 1]->a0);
+    const double from = k == 0 ? sp.a0 - half : cut_before(k);
+    const double to = k + 1 == across.size() ? sp.b0 + half : cut_before(k + 1);
     sp.now.length_along_m = to - from;
   }
   pieces_.clear();
@@ -97,7 +100,7 @@ std::vector<FractureEvent> BreakupTracker::update(const floe::v1::IceStepReply& 
             [](const PieceExtent& a, const PieceExtent& c) { return a.x_min < c.x_min; });
   for (std::size_t k = 1; k < across.size(); ++k) {
     const Span &left = *across[k - 1], &right = *across[k];
-    const double along = 0.5 * (left.b0 + right.a0) - edge_x_;
+    const double along = cut_before(k) - edge_x_;
     const double x = 0.5 * (left.now.x_max + right.now.x_min);
     const bool known = std::any_of(events_.begin(), events_.end(),
                                    [&](const FractureEvent& e) { return std::abs(e.along_m - along) < merge_; });
