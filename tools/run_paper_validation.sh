@@ -12,7 +12,7 @@
 #          and a regular or solitary wave's run ended 3 sqrt(D/g) after its first fracture or
 #          6 sqrt(D/g) (about a period) after its first crack through the thickness by the paper's
 #          strain criterion: at D/80 the 4-row floes' pieces part long after that, if at all in
-#          the run (docs/validation-notes.md, session 12). Measured in session 8: 69 ms
+#          the run (docs/notes/validation-notebook.md, session 12). Measured in session 8: 69 ms
 #          per macro step for case B (~4 h to t = 60, 2.2 h to the first full-height wave at
 #          the floe); case A takes 3.3-4 h, a focused group (14.75 D tank) 2.2-2.4 h, a
 #          solitary case (16 D tank) about 1.5-1.9 h (`floecoupler check`, session 11). A
@@ -31,13 +31,13 @@
 #          focused_a010.
 #          Variants combine: case_a_surface_strength_no_treatment is the surface reading without
 #          the frozen-force treatment. A variant can branch from a kept checkpoint of its base run
-#          taken before its physics mattered (docs/case-files.md, keep_checkpoints_every; docs/validation-notes.md).
+#          taken before its physics mattered (docs/case-files.md, keep_checkpoints_every; docs/notes/validation-notebook.md).
 # A finished run (summary.json "completed" or "stopped") is skipped; one with a checkpoint and no
 # finished summary is resumed (floecoupler run --resume); delete its folder to run it again.
 # FLOE_RUN_ARGS adds options to every run, e.g. FLOE_RUN_ARGS=--in-process. FLOE_REPORT=off leaves
 # docs/validation.md alone (a runs folder with unfinished runs, or a test).
 # Two runners side by side, each with OMP_NUM_THREADS=1, make about 1.2x the steps of one runner
-# on both cores of a 2-core machine (docs/validation-notes.md, Wall time).
+# on both cores of a 2-core machine (docs/notes/validation-notebook.md, Wall time).
 set -euo pipefail
 {  # bash reads a { } block whole before it runs it: editing this file during a run is safe
 runs=${1:?usage: tools/run_paper_validation.sh RUNS_DIR [paper|reduced] [RUN ...]}
@@ -75,7 +75,7 @@ variant_sets() {  # run name -> the variant's --set arguments, one per line; var
   if [[ $1 == *_no_separation ]]; then sets+=(--set ice.separation=false); fi
   # _second_order (case B only): the piston's 2-omega stroke that cancels the free second
   # harmonic, calibrated in cases/validation/second_order_wave.yaml at dx = D/40 (first-order and
-  # Madsen runs, tools/second_harmonic_split.py --calibrate; docs/validation-notes.md, session 20),
+  # Madsen runs, tools/second_harmonic_split.py --calibrate; docs/notes/validation-notebook.md, session 20),
   # so that the floe near the paddle sees the paper's Stokes wave without the beat.
   if [[ $1 == *_second_order* ]]; then
     sets+=(--set fluid.wavemaker.second_order=true --set "fluid.wavemaker.second_order_stroke=$case_b_stroke2"
@@ -96,7 +96,7 @@ reduced_end() {  # run name -> the reduced profile's t_end / sqrt(D/g)
     solitary_h0225) echo 29 ;;
     solitary_*) echo 28 ;;
     # The group focuses at t = start_time + t_focus = 5 + 33; the run goes on 6 sqrt(D/g) beyond
-    # (focused_a010 parted its pieces within 1.3 of its focus, docs/validation-notes.md, session 18).
+    # (focused_a010 parted its pieces within 1.3 of its focus, docs/notes/validation-notebook.md, session 18).
     focused_*) echo 44 ;;
     *) echo "run_paper_validation: $1: no reduced end for $base" >&2; return 1 ;;
   esac
@@ -138,7 +138,7 @@ reduced_sets() {  # run name -> the reduced profile's --set arguments
     # puts this tank's linear group within 3.2% of A_f of the paper's 60 D tank at each point of
     # the floe from 9 before the focus to 2 after it (4.1% to 6 after; the 21 D tank of sessions
     # 16-18, floe at 8 D, focus 2 D along it at t = 41 after a 3-period ramp: 20%, its slow
-    # components cut by the ramp), at 0.56 of its cost (docs/validation-notes.md, session 19).
+    # components cut by the ramp), at 0.56 of its cost (docs/notes/validation-notebook.md, session 19).
     focused_*) common+=(--set "fluid.tank.length=14.75 D" --set "fluid.water.length=14.75 D"
                         --set "ice.floe.left_edge=4 D" --set "fluid.wavemaker.x_focus=5.875 D"
                         --set "fluid.wavemaker.t_focus=33 sqrt(D/g)" --set "fluid.wavemaker.ramp_periods=1"
@@ -153,7 +153,7 @@ reduced_sets() {  # run name -> the reduced profile's --set arguments
   # fits a session: the sponge from 4 D behind the floe (6 D for r9), the tank ending 9 D behind
   # it (65% of the reduced tank's water), the probes 1.25 D and more from the paddle, where the
   # piston's first evanescent mode (k_1 D = 2.9) has fallen below 3%. The floe reflects 0.7% of
-  # case B's wave, 60% of the free harmonic (docs/validation-notes.md, session 19).
+  # case B's wave, 60% of the free harmonic (docs/notes/validation-notebook.md, session 19).
   # _second_order runs in the same tank, so that only the free harmonic differs from _beat_phase's.
   if [[ $1 == *_beat_phase* || $1 == *_second_order* ]]; then
     common+=(--set "ice.floe.left_edge=2.75 D" --set "fluid.tank.length=13.75 D" --set "fluid.water.length=13.75 D"
@@ -173,7 +173,7 @@ floe_moved() {  # run name -> a message when RUNS/NAME, started with the reduced
   edge=$(reduced_sets "$1" | sed -n 's/^ice\.floe\.left_edge=//p' | tail -n 1)
   had=$(sed -n 's/^ *left_edge: *\([^#]*[^# ]\) *\(#.*\)\?$/\1/p' "$out/case.yaml" | head -n 1)
   if [[ $had != "$edge" ]]; then
-    echo "$out has its floe at ${had:-?}; the reduced profile puts it at $edge now (docs/validation-notes.md, session 19): delete the folder to run it again (its digest stays in docs/validation-runs)"
+    echo "$out has its floe at ${had:-?}; the reduced profile puts it at $edge now (docs/notes/validation-notebook.md, session 19): delete the folder to run it again (its digest stays in docs/validation-runs)"
   fi
 }
 
@@ -224,7 +224,7 @@ for name in "${all[@]}"; do
   if [[ -d $out/checkpoint ]] && compgen -G "$out/checkpoint/step_*" > /dev/null; then
     echo "run_paper_validation: $name resumed from $out"
     # The variant's sets again: a variant folder may start from another run's checkpoint taken
-    # before the variant's physics mattered (docs/validation-notes.md, session 9). A reduced
+    # before the variant's physics mattered (docs/notes/validation-notebook.md, session 9). A reduced
     # folder gets its profile's end settings again; FLOE_RUN_ARGS come last and win.
     cmd=("$bin" run --resume "$out" --no-progress "${extra[@]}")
     if [[ $started == reduced ]]; then mapfile -t -O "${#cmd[@]}" cmd < <(reduced_run_sets "$name"); fi

@@ -23,7 +23,7 @@ are summed in time; the largest tension over a period is taken at each x, for th
 
 --free-ratio is the free harmonic's amplitude over the wave's, a_2f / a. First-order piston
 theory leaves it of the order of the bound harmonic's; the case B probes of session 13
-(docs/validation-notes.md) put it near 0.035 (a_2 / a between 0.03 and 0.11 about the bound
+(docs/notes/validation-notebook.md) put it near 0.035 (a_2 / a between 0.03 and 0.11 about the bound
 0.071). The beat phase is the free harmonic's phase against the bound one at the floe's
 up-wave edge; it turns once per beat length of distance from the paddle. --edges gives rows for
 floes whose up-wave edge is that far from the paddle (in D), with the free harmonic opposite

@@ -45,7 +45,7 @@ VARIANTS = ("_no_treatment: run.schedule=per_substep_force (Section 5.1.5); _no_
             "of the beat between the wave's bound and free second harmonics (0.42 of the 6.56 D beat, as at the "
             "paper's 29 D), in a 13.75 D tank; the free harmonic (c_g 0.30 sqrt(g D)) is fully there when this "
             "floe breaks and never reaches the paper's before its t_end, so the run measures how far it moves "
-            "the break (docs/validation-notes.md, sessions 13 and 19); _second_order (case B): the same tank and "
+            "the break (docs/notes/validation-notebook.md, sessions 13 and 19); _second_order (case B): the same tank and "
             "floe, the piston with the 2-omega stroke that cancels the free harmonic (calibrated in "
             "cases/validation/second_order_wave.yaml), so that the floe sees the paper's Stokes wave (session 20).")
 
@@ -800,7 +800,7 @@ def main():
              "and snapshots (the machine of each run is under Runs). Do not edit by hand.", "",
              "Goal: both fracture lengths within 5% of the experiment at the paper's resolution (D/80). The "
              "tank column tells the paper's 60 D tank from the reduced profile of tools/run_paper_validation.sh. "
-             "What the runs show, and what to run next: docs/validation-notes.md.", "",
+             "What the runs show, and what to run next: docs/notes/validation-notebook.md.", "",
              "## Fracture length, regular waves (Section 5.1.2, Table 2)", "",
              "| case | dx | tank | fracture length / D (crack: to the breaking point, pieces not apart yet) | experiment | error vs exp. | paper | error vs paper "
              "| first fracture t / sqrt(D/g) | first yield (eps_p > 0): x / D (error vs exp.) at t / sqrt(D/g); each site past eps_p 0.1 "
@@ -860,7 +860,7 @@ def main():
               "point. Places are from the floe's up-wave edge; the focus's is where it lay at the start. The tank: "
               "the reduced profile's 14.75 D (the floe 4 D from the paddle, the focus at its middle at t = 38) since session 19, "
               "21 D before it (the floe at 8 D, the focus at t = 46, its group cut by the paddle's ramp; "
-              "tools/focused_tank_geometry.py, docs/validation-notes.md, session 19).", "",
+              "tools/focused_tank_geometry.py, docs/notes/validation-notebook.md, session 19).", "",
               "| A_f / D | dx, tank | pieces (by cracks through the thickness) | piece lengths / D (by cracks where none parted) "
               "| cracks through the thickness at x / D | focus at x / D | nearest crack to the focus / D (+: down-wave of it) | status |",
               "|---|---|---|---|---|---|---|---|"]

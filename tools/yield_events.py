@@ -125,7 +125,7 @@ def main():
     t0 = a.t0 if a.t0 is not None else start_s / unit
     t = s["t"]
     # The coupling's flexural instability shows first as a fast oscillation of the fluid force
-    # on the floe (docs/validation-notes.md); slower than FAST_SPAN it is the wave's own load.
+    # on the floe (docs/notes/validation-notebook.md); slower than FAST_SPAN it is the wave's own load.
     s["fast_force"] = np.hypot(high_pass(s["force_x_N"], t, FAST_SPAN), high_pass(s["force_y_N"], t, FAST_SPAN))
     print(f"{a.run}: {len(t)} macro steps to t = {t[-1]:.2f} sqrt(D/g); floe edge at {edge / depth:.3g} D")
     found = events(s, a.window, a.jump)

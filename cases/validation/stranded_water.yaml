@@ -1,7 +1,7 @@
 # Water stranded on a floe: a 2 x 3 particle column left on the up-wave top corner of case A's
 # floe (E = 138.65 MPa, th = 0.05 D = 4 particles, dx = D/80), in still water, at the paper cases'
 # n = 12 ice sub-steps per fluid step. In the reduced case A run the floe first yielded while a
-# fluid particle sat on that corner (docs/validation-notes.md). With the fluid's own viscosity
+# fluid particle sat on that corner (docs/notes/validation-notebook.md). With the fluid's own viscosity
 # (0.02) at the fluid-ice pairs, the column's pressure oscillates and grows ~x3 per cycle until it
 # reaches ~200 kPa and yields the floe (max plastic strain 10 by t = 0.7); with 0.1 it stays
 # hydrostatic. tests/coordinator/test_coupled_validation.cpp runs both.

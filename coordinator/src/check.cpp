@@ -176,7 +176,7 @@ int check_case(const std::string& file, const std::vector<std::string>& override
     out << "\n  macro steps   about " << std::ceil(steps) << (fluid ? " (the fluid bound changes with the flow)" : "") << "\n";
     // Cost model: particle-steps per second on this project's 2-core VM, measured in the reduced
     // paper runs at D/80 (133,200 fluid particles: 69 ms per macro step in-process, the run alone
-    // on the machine; 1,200 ice particles: 3.1e6 particle sub-steps per second; docs/validation-notes.md).
+    // on the machine; 1,200 ice particles: 3.1e6 particle sub-steps per second; docs/notes/validation-notebook.md).
     const double fluid_rate = 1.9e6, ice_rate = 3.0e6;
     const double cost = steps * (static_cast<double>(nf) / fluid_rate + choice.n * static_cast<double>(ni) / ice_rate);
     out << "  estimated     " << cost << " s (" << hours_minutes(cost) << ") of compute on 2 cores (set-up took "

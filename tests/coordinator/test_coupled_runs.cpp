@@ -88,7 +88,7 @@ TEST(CoupledRun, ServicesAndInProcessGiveTheSameBits) {
 // Y_m (Fig. 12) is averaged only once the full-height wave has reached the floe. Case A's 3-period
 // ramp ends at 5 + 3 x 5.94 sqrt(D/g), and the wave front then covers the 30.875 D to the floe's
 // middle at the linear group velocity 0.5656 sqrt(g D) (kD = 1.299): from 77.41 sqrt(D/g),
-// 15.632 s. (The reduced run of case A, docs/validation-notes.md, saw the full height at its
+// 15.632 s. (The reduced run of case A, docs/notes/validation-notebook.md, saw the full height at its
 // probe 7.5 D from the paddle at t ~ 31; this estimate gives 30.1.)
 TEST(CoupledRun, HeaveIsAveragedFromWhenTheFullWaveReachesTheFloe) {
   const fs::path a = scratch("heave_window");

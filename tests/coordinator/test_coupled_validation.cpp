@@ -328,7 +328,7 @@ TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
 
 // floecoupler check gives a regular-wave case the thin-beam estimate of its floe's bending: case
 // B's wave (H = 0.1 D, T = 7.43) bends its 2 D floe to 0.87 sigma_f at mid-length (the Python
-// cross-check of docs/validation-notes.md, session 9, gives 10.85 kPa at 1.00 D), and the floe
+// cross-check of docs/notes/validation-notebook.md, session 9, gives 10.85 kPa at 1.00 D), and the floe
 // of 4 particle rows yields at the plane-strain fit's 0.774 sigma_f over the outer row's 0.75 of
 // the fibre distance, 1.03 sigma_f; with flexural_strength_at: surface at 0.774 sigma_f.
 TEST(BeamTheory, CheckGivesCaseBsFloeItsFibreStressAndWhereItYields) {

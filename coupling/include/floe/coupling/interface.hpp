@@ -55,7 +55,7 @@ struct InterfaceParams {
 
 // What prepare() saw at the interface: how close the fluid came to the ice and the pressures
 // there. A fluid particle a fraction of dx from the ice is where a weakly compressible pressure
-// spike starts (docs/validation-notes.md).
+// spike starts (docs/notes/validation-notebook.md).
 struct InterfaceStats {
   double min_gap = 0.0;                 // smallest fluid-ice particle distance [m]
   double fluid_pressure_at_min_gap = 0.0;  // pressure of that fluid particle [Pa]

@@ -3,7 +3,7 @@
 // plastic strain reaches about 0.1 the ice is broken, whether or not the bonds across the crack
 // have yet stretched far enough for the separation test (Eq. 40) to part the pieces. A plastic
 // hinge in a floe a few particles thick mostly rotates, so the stretch test can lag the crack by
-// many wave periods (docs/validation-notes.md, session 10).
+// many wave periods (docs/notes/validation-notebook.md, session 10).
 #include <span>
 #include <vector>
 
@@ -15,7 +15,7 @@ inline constexpr double kBreakingPlasticStrain = 0.1;  // Section 5.1.2
 // piece: the breakup diagnostics and the sweep's breaking test look only farther in. The
 // coordinator judges a crack site by its strain-weighted centre, the sweep each particle by its
 // column's, so the two can differ by a column at the margin. Damage from overwash can reach
-// farther in (docs/validation-notes.md, sessions 13-14); that is breakage, and it counts.
+// farther in (docs/notes/validation-notebook.md, sessions 13-14); that is breakage, and it counts.
 inline constexpr double kChipMarginSpacings = 4.0;
 
 struct CrackSite {

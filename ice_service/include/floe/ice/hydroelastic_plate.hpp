@@ -5,7 +5,7 @@
 // Squire 1994; Kohout & Meylan 2008). A cross-check for the SPH floe, not part of it; the same
 // model as tools/hydroelastic_floe.py. Unlike wave_bending (incident pressure only), its
 // envelope need not be symmetric, and for a floe long against the wave it is far lower: case A's
-// 1.09 sigma_f against the free beam's 1.82 (docs/validation-notes.md, session 13).
+// 1.09 sigma_f against the free beam's 1.82 (docs/notes/validation-notebook.md, session 13).
 #include "floe/ice/floating_beam.hpp"
 
 namespace floe::ice {
