@@ -375,11 +375,18 @@ TEST(FluidSolver, NumericalFailureNamesStepAndParticle) {
   }
 }
 
-// The coupling hook: a block of ice particles (density 890) sitting in a hole of the still
-// water is pushed up by the water (Eq. 19) with about the weight of the displaced water, and
-// the fluid points near the ice are reported. Momentum exchange itself is tested in coupling.
+// The coupling hook: a block of ice particles (density 890) held in a hole of the still water is
+// pushed up by the water (Eq. 19) with the weight of the displaced water, and the fluid points
+// near the ice are reported. At t = 0 the force is 0.75 of Archimedes: hydrostatic pressure on a
+// lattice is not the discrete equilibrium beside the ice (the fluid's kernel is cut by the hole),
+// so the water first gives way and then settles; averaged over steps 500-3000 (t 0.13-0.76 s,
+// about 40 sound crossings of the block) the force is 0.981 of Archimedes at dx = 0.01 (0.985 at
+// 0.005). Momentum exchange itself is tested in coupling.
 TEST(FluidSolver, CouplingHookGivesBuoyancy) {
-  auto cfg = small_tank();
+  std::string yaml = kSmallTank;
+  yaml.replace(yaml.find("dx: 0.02"), 8, "dx: 0.01");  // the block 12 particles across, 6 rows under water
+  auto root = parse(yaml);
+  auto cfg = parse_fluid_section(root.child("fluid"), root);
   const double dx = cfg.dx;
   // Ice block 0.12 m wide, from y = 0.14 to 0.26 (submerged 0.06 m below the surface 0.2).
   const double x0 = 0.14, x1 = 0.26, y0 = 0.14, y1 = 0.26;
@@ -404,21 +411,32 @@ TEST(FluidSolver, CouplingHookGivesBuoyancy) {
   ASSERT_TRUE(s.has_ice());
   s.refresh_forces();
   ASSERT_EQ(s.coupling_force_y().size(), ice.size());
-  double fy = 0.0, fx = 0.0;
-  for (std::size_t k = 0; k < ice.size(); ++k) {
-    fy += s.coupling_force_y()[k];
-    fx += s.coupling_force_x()[k];
-  }
+  EXPECT_FALSE(s.fluid_points_near_ice_x().empty());
+  const auto total = [&s] {
+    double fx = 0.0, fy = 0.0;
+    for (std::size_t k = 0; k < s.coupling_force_y().size(); ++k) {
+      fx += s.coupling_force_x()[k];
+      fy += s.coupling_force_y()[k];
+    }
+    return std::pair{fx, fy};
+  };
   // Archimedes: rho g * submerged area (0.12 m x 0.06 m) per unit width.
   const double buoyancy = 1000.0 * 9.81 * (x1 - x0) * (0.2 - y0);
-  EXPECT_GT(fy, 0.5 * buoyancy);
-  EXPECT_LT(fy, 1.5 * buoyancy);
-  EXPECT_LT(std::abs(fx), 0.1 * buoyancy);  // symmetric
-  EXPECT_FALSE(s.fluid_points_near_ice_x().empty());
-  // A few steps with the ice held: the water stays finite and the forces are refreshed.
-  for (int k = 0; k < 10; ++k) s.step(s.dt_bound());
-  s.evaluate_coupling_only();
-  EXPECT_EQ(s.coupling_force_y().size(), ice.size());
+  double fy_mean = 0.0, fx_mean = 0.0;
+  int samples = 0;
+  for (int k = 1; k <= 3000; ++k) {
+    s.step(s.dt_bound());
+    if (k < 500 || k % 10 != 0) continue;
+    s.evaluate_coupling_only();
+    const auto [fx, fy] = total();
+    fx_mean += fx;
+    fy_mean += fy;
+    ++samples;
+  }
+  fx_mean /= samples;
+  fy_mean /= samples;
+  EXPECT_NEAR(fy_mean / buoyancy, 1.0, 0.03) << "mean vertical force on the held block against Archimedes";
+  EXPECT_LT(std::abs(fx_mean), 0.01 * buoyancy) << "the block and the tank are symmetric";
 }
 
 // water.blocks: the sites on the dx lattice inside each block become particles at rest, p = 0,

@@ -718,8 +718,7 @@ TEST(IceUnit, FloatingBeamLongAndSoftFollowsTheForcedCurvature) {
   const double forced = 0.5 * Ep * b.thickness * k * k * b.water_density * b.gravity * a / (EI * std::pow(k, 4) + K);
   b.length = 40.0 * std::pow(EI / (b.water_density * b.gravity), 0.25);
   const WaveBending w = wave_bending(b, a, k, omega);
-  EXPECT_GE(w.surface_stress, forced * 0.999);
-  EXPECT_LT(w.surface_stress, forced * 1.5);
+  EXPECT_NEAR(w.surface_stress / forced, 1.0, 0.02);  // measured 1.0055: the free ends add a little
 }
 
 // The plate in waves conserves energy, |R|^2 + |T|^2 = 1, and for case A's floe bends most
