@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <numbers>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -213,34 +215,53 @@ TEST(FluidValidation, SolitaryWave) {
   EXPECT_NEAR(crest[k10], h, 0.05 * h);
 }
 
-// Regular waves: height two wavelengths from the paddle within 10% of the target.
+namespace {
+// Incident and reflected complex amplitudes from two probes (Goda & Suzuki 1976), given each
+// probe's first Fourier coefficient at omega: eta(x, t) = Re[(a_i e^{ikx} + a_r e^{-ikx}) e^{-i omega t}].
+std::pair<std::complex<double>, std::complex<double>> split_incident_reflected(std::complex<double> z1,
+                                                                               std::complex<double> z2, double x1,
+                                                                               double x2, double k) {
+  const std::complex<double> i(0.0, 1.0);
+  const std::complex<double> det = std::exp(i * k * (x1 - x2)) - std::exp(-i * k * (x1 - x2));
+  return {(z1 * std::exp(-i * k * x2) - z2 * std::exp(-i * k * x1)) / det,
+          (z2 * std::exp(i * k * x1) - z1 * std::exp(i * k * x2)) / det};
+}
+}  // namespace
+
+// Regular waves (cases/validation/regular_wave.yaml at D/16): the incident and reflected waves
+// separated by pairs of probes a quarter wavelength apart, one and two wavelengths from the
+// paddle, over the last three periods. One wavelength out the incident height is within 5% of the
+// height the piston's transfer function (Biesel) aims at; it loses less than 5% over the next
+// wavelength; the sponge reflects less than 5%. Measured: -4.0% at one wavelength and -6.9% at two
+// (at D/20, -5.2% at two), reflection 2.0% and 0.9%.
 TEST(FluidValidation, RegularWave) {
   auto c = load("regular_wave", 0.025, 0.0125);
-  ASSERT_FALSE(c.fluid.probes.empty());
+  const double period = c.fluid.wavemaker.period, omega = 2.0 * std::numbers::pi / period;
+  const double k = wavenumber(omega, c.fluid.depth, c.fluid.gravity), length = 2.0 * std::numbers::pi / k;
+  c.fluid.probes = {length, 1.25 * length, 2.0 * length, 2.25 * length};
   FluidSolver s(c.fluid);
-  const double period = c.fluid.wavemaker.period;
   const double t_measure = c.t_end - 3.0 * period;  // the last three periods
-  std::vector<double> t, eta;
+  std::vector<std::complex<double>> z(c.fluid.probes.size());  // first Fourier coefficient at omega
+  double t_prev = t_measure;
   while (s.time() < c.t_end) {
     s.step(s.dt_bound());
-    if (s.time() >= t_measure) {
-      t.push_back(s.time());
-      eta.push_back(s.probe_elevations()[0]);
-    }
+    if (s.time() < t_measure) continue;
+    const double t = std::min(s.time(), c.t_end);
+    const std::complex<double> weight = std::polar(1.0, omega * t) * (2.0 * (t - t_prev) / (3.0 * period));
+    const auto eta = s.probe_elevations();
+    for (std::size_t p = 0; p < z.size(); ++p) z[p] += eta[p] * weight;
+    t_prev = t;
   }
-  // Mean crest-to-trough height over the three periods.
-  double hsum = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    double hi = -1e9, lo = 1e9;
-    for (std::size_t i = 0; i < t.size(); ++i)
-      if (t[i] >= t_measure + k * period && t[i] < t_measure + (k + 1) * period) {
-        hi = std::max(hi, eta[i]);
-        lo = std::min(lo, eta[i]);
-      }
-    hsum += hi - lo;
-  }
-  const double h_sph = hsum / 3.0, h = c.fluid.wavemaker.height;
-  std::printf("regular wave: n=%zu probe x=%.2f height %.4f vs target %.4f (%+.1f%%)\n",
-              s.particle_count(), c.fluid.probes[0], h_sph, h, 100 * (h_sph - h) / h);
-  EXPECT_NEAR(h_sph, h, 0.10 * h);
+  const auto& x = c.fluid.probes;
+  const auto [near_i, near_r] = split_incident_reflected(z[0], z[1], x[0], x[1], k);
+  const auto [far_i, far_r] = split_incident_reflected(z[2], z[3], x[2], x[3], k);
+  const double h = c.fluid.wavemaker.height, h_near = 2.0 * std::abs(near_i), h_far = 2.0 * std::abs(far_i);
+  std::printf("regular wave: n=%zu, L = %.3f m: incident height %.4f at 1 L, %.4f at 2 L vs target %.4f "
+              "(%+.1f%%, %+.1f%%), reflection %.3f, %.3f\n",
+              s.particle_count(), length, h_near, h_far, h, 100 * (h_near - h) / h, 100 * (h_far - h) / h,
+              std::abs(near_r) / std::abs(near_i), std::abs(far_r) / std::abs(far_i));
+  EXPECT_NEAR(h_near, h, 0.05 * h) << "incident wave height one wavelength out against the wavemaker theory";
+  EXPECT_GT(h_far, 0.95 * h_near) << "the wave's loss over one wavelength";
+  EXPECT_LT(std::abs(far_r), 0.05 * std::abs(far_i)) << "reflection from the far end";
+  EXPECT_LT(std::abs(near_r), 0.05 * std::abs(near_i)) << "reflection from the far end";
 }
