@@ -4,6 +4,7 @@ add_library(floe_coordinator
   src/case_file.cpp
   src/check.cpp
   src/crack_tracker.cpp
+  src/folder_lock.cpp
   src/checkpoint_state.cpp
   src/keygen.cpp
   src/interrupt.cpp

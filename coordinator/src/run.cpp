@@ -28,6 +28,7 @@
 #include "floe/coordinator/case_file.hpp"
 #include "floe/coordinator/checkpoint_state.hpp"
 #include "floe/coordinator/crack_tracker.hpp"
+#include "floe/coordinator/folder_lock.hpp"
 #include "floe/coordinator/interrupt.hpp"
 #include "floe/coordinator/launcher.hpp"
 #include "floe/coordinator/outputs.hpp"
@@ -94,6 +95,14 @@ bool holds_run(const fs::path& out) {
   return false;
 }
 
+// Files in the folder other than this run's lock.
+bool holds_other_files(const fs::path& out) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out, ec))
+    if (e.path().filename() != kFolderLockName) return true;
+  return false;
+}
+
 // Makes the output folder or says why it cannot (bad input: exit 2, nothing left behind). A
 // fresh run takes a new or empty folder; one that holds an earlier run is refused unless
 // overwrite, and then cleared entirely (one run per folder: no plot of the old run is left
@@ -109,8 +118,9 @@ void prepare_out_dir(const fs::path& out, bool resume, bool plots, bool overwrit
         throw config::CaseError(out.string() + ": holds an earlier run (" + earlier_run_name(out) +
                                 "); expected a new or empty folder for --out, --resume " + out.string() +
                                 " to continue that run, or --overwrite to replace it");
-      for (const auto& e : fs::directory_iterator(out, ec)) fs::remove_all(e.path(), ec);
-    } else if (!fs::is_empty(out, ec)) {
+      for (const auto& e : fs::directory_iterator(out, ec))
+        if (e.path().filename() != kFolderLockName) fs::remove_all(e.path(), ec);
+    } else if (holds_other_files(out)) {
       throw config::CaseError(out.string() + ": is not empty and holds no floecoupler run; expected a new or empty "
                               "folder for --out");
     }
@@ -946,6 +956,7 @@ int Run::execute() {
 int run_case(const RunOptions& opt) {
   Case c;
   fs::path out;
+  std::optional<FolderLock> lock;  // held until the run has ended
   try {
     if (!opt.resume_dir.empty()) {
       if (!opt.case_file.empty())
@@ -953,6 +964,7 @@ int run_case(const RunOptions& opt) {
       out = opt.resume_dir;
       if (!fs::exists(out / "case.yaml"))
         throw config::CaseError(out.string() + ": not a run folder (no case.yaml); expected the --out folder of an earlier run");
+      lock.emplace(out);  // before the folder is read: one run per folder at a time
       if (latest_checkpoint(out).empty())
         throw config::CaseError(out.string() + ": no checkpoint/latest in this folder; expected a run folder with a "
                                 "checkpoint (run.checkpoint_every, --stop-after, or a run stopped by Ctrl-C)");
@@ -972,6 +984,7 @@ int run_case(const RunOptions& opt) {
         out = next;
       }
     }
+    if (!lock) lock.emplace(out);  // before anything is cleared or written
     prepare_out_dir(out, !opt.resume_dir.empty(), opt.plots, opt.overwrite);
     if (opt.resume_dir.empty()) write_file_atomically(out / "case.yaml", c.text);  // a resume's, once restored
   } catch (const config::CaseError& e) {

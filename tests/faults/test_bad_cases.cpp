@@ -12,6 +12,7 @@ using namespace floe::test;
 namespace {
 
 const fs::path kCorpus = fs::path(kSource) / "tests" / "bad_cases";
+const char* const kLockFile = ".floecoupler.lock";  // the coordinator's folder lock
 
 struct Outcome {
   int code;
@@ -305,4 +306,41 @@ TEST(BadCases, ASecondRunIntoAFolderIsRefusedUnlessOverwrite) {
   EXPECT_TRUE(fs::exists(home / "out" / "floating_floe.2" / "summary.json")) << second.output;
   for (const auto& p : {out, other, home}) fs::remove_all(p);
   fs::remove(out.string() + ".log");
+}
+
+// One run at a time per folder: while a run writes into a folder, a resume of it and an
+// --overwrite into it are refused (exit 2, one line naming the running pid) and leave the running
+// one alone; once it has ended the folder is free again. Before, two resumes of one folder ran
+// side by side and appended to the same time series.
+TEST(BadCases, AFolderARunIsWritingIsRefusedToASecondRun) {
+  const fs::path out = scratch("busy_folder");
+  fs::remove_all(out);
+  const std::string log = out.string() + ".log";
+  const pid_t first = spawn({kBin + "/floecoupler", "run", kFloatingFloe, "--out", out.string(), "--no-progress",
+                             "--no-plots", "--in-process", "--set", "run.t_end=1000"},
+                            log);
+  ASSERT_TRUE(wait_until([&] { return fs::exists(out / "timeseries.csv"); }, std::chrono::milliseconds(20000))) << slurp(log);
+  const std::string pid = std::to_string(first);
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", "--resume", out.string(), "--no-progress"},
+        std::vector<std::string>{"run", kFloatingFloe, "--overwrite", "--out", out.string(), "--no-progress"}}) {
+    const Outcome o = run_floecoupler(args, out.string() + ".second.log");
+    EXPECT_EQ(o.code, 2) << o.output;
+    EXPECT_NE(o.output.find(out.string() + ": another floecoupler run (pid " + pid + ") is writing to this folder"),
+              std::string::npos)
+        << o.output;
+    EXPECT_EQ(lines_of(o.output).size(), 1u) << o.output;
+    EXPECT_TRUE(fs::exists(out / "case.yaml")) << "the refused run cleared the running one's folder";
+  }
+  EXPECT_FALSE(wait_exit(first, std::chrono::milliseconds(0)).has_value()) << "the running run stopped: " << slurp(log);
+  kill(first, SIGINT);
+  ASSERT_TRUE(wait_exit(first, std::chrono::milliseconds(20000)).has_value()) << slurp(log);
+  EXPECT_FALSE(fs::exists(out / kLockFile)) << "the ended run left its lock file";
+  const Outcome after = run_floecoupler({"run", kFloatingFloe, "--overwrite", "--out", out.string(), "--no-progress",
+                                         "--no-plots", "--in-process", "--set", "run.t_end=0.01"},
+                                        out.string() + ".second.log");
+  EXPECT_EQ(after.code, 0) << after.output;
+  fs::remove_all(out);
+  fs::remove(log);
+  fs::remove(out.string() + ".second.log");
 }
