@@ -173,7 +173,7 @@ floe_moved() {  # run name -> a message when RUNS/NAME, started with the reduced
   edge=$(reduced_sets "$1" | sed -n 's/^ice\.floe\.left_edge=//p' | tail -n 1)
   had=$(sed -n 's/^ *left_edge: *\([^#]*[^# ]\) *\(#.*\)\?$/\1/p' "$out/case.yaml" | head -n 1)
   if [[ $had != "$edge" ]]; then
-    echo "$out has its floe at ${had:-?}; the reduced profile puts it at $edge now (docs/notes/validation-notebook.md, session 19): delete the folder to run it again (its digest stays in docs/validation-runs)"
+    echo "$out has its floe at ${had:-?}; the reduced profile puts it at $edge now: delete the folder to run it again (its digest stays in docs/validation-runs)"
   fi
 }
 

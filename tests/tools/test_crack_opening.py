@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""tools/crack_opening.py on synthetic snapshots: a floe cut at one place and pulled apart, with
+"""floe_post.cracks (tools/research.py crack_opening) on synthetic snapshots: a floe cut at one place and pulled apart, with
 a fluid particle in the gap; a hinge that opens at the top only; the place from
-fracture_events.csv; bad folders refused by name. Run with Debian's /usr/bin/python3."""
+fracture_events.csv; bad folders refused by name. Run with PYTHONPATH=tools and Debian's /usr/bin/python3."""
 import os
 import subprocess
 import sys
@@ -11,10 +11,10 @@ import unittest
 import h5py
 import numpy as np
 
+from floe_post import cracks as crack_opening
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-TOOL = os.path.join(HERE, "..", "..", "tools", "crack_opening.py")
-sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
-import crack_opening  # noqa: E402
+TOOL = [sys.executable, os.path.join(HERE, "..", "..", "tools", "research.py"), "crack_opening"]
 
 DX = 0.1  # D = 1 m; a floe of 10 x 3 particles from x = 0 to 1 m
 
@@ -119,14 +119,14 @@ class CrackOpening(unittest.TestCase):
         self.assertEqual(crack_opening.opening_series(self.run, 0.5)[3][1][3], 1)
         with h5py.File(os.path.join(snaps, "fluid_000001.h5"), "r+") as h:
             h.attrs["time"] = 1.5
-        r = subprocess.run([sys.executable, TOOL, self.run, "--at", "0.5"], capture_output=True, text=True)
+        r = subprocess.run([*TOOL, self.run, "--at", "0.5"], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("fluid_000001.h5 is at t = 1.5 s, its ice snapshot at 1.0 s", r.stderr)
 
     def test_the_place_comes_from_the_first_fracture_event(self):
         with open(os.path.join(self.run, "fracture_events.csv"), "w") as f:
             f.write("t_s,t_nd,x_m,along_m,along_over_D\n1.0,1.0,0.52,0.52,0.52\n1.5,1.5,0.8,0.8,0.8\n")
-        r = subprocess.run([sys.executable, TOOL, self.run], capture_output=True, text=True)
+        r = subprocess.run([*TOOL, self.run], capture_output=True, text=True)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("crack at 0.52 D from the up-wave edge (first fracture event)", r.stdout)
         last = r.stdout.splitlines()[-2].split()  # t = 1: 300 mm, 3 dx, one fluid particle
@@ -135,18 +135,18 @@ class CrackOpening(unittest.TestCase):
         self.assertEqual(last[-1], "1")
 
     def test_bad_folders_and_places_are_refused_by_name(self):
-        r = subprocess.run([sys.executable, TOOL, self.run], capture_output=True, text=True)
+        r = subprocess.run([*TOOL, self.run], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("no fracture event and no breaking point; give the place with --at", r.stderr)
-        r = subprocess.run([sys.executable, TOOL, self.run, "--at", "3"], capture_output=True, text=True)
+        r = subprocess.run([*TOOL, self.run, "--at", "3"], capture_output=True, text=True)
         self.assertIn("no ice particles on both sides of 3 D", r.stderr)
         empty = os.path.join(self.run, "empty")
         os.makedirs(os.path.join(empty, "snapshots"))
         with open(os.path.join(empty, "case.yaml"), "w") as f:
             f.write("units: {D: 1.0}\nfluid: {dx: 0.1 D}\nice:\n  floe: {left_edge: 0 D}\n")
-        r = subprocess.run([sys.executable, TOOL, empty, "--at", "0.5"], capture_output=True, text=True)
+        r = subprocess.run([*TOOL, empty, "--at", "0.5"], capture_output=True, text=True)
         self.assertIn("has no ice_*.h5 snapshots", r.stderr)
-        r = subprocess.run([sys.executable, TOOL, self.run, "--at", "0.5", "--every", "0"],
+        r = subprocess.run([*TOOL, self.run, "--at", "0.5", "--every", "0"],
                            capture_output=True, text=True)
         self.assertIn("--every 0: expected a whole number of at least 1", r.stderr)
 

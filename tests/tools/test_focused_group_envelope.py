@@ -1,8 +1,8 @@
 #!/usr/bin/python3
-"""tools/focused_group_envelope.py: a soft, light floe follows the group's surface and its
+"""floe_post.focused: a soft, light floe follows the group's surface and its
 curvature, focused at x_f at t_f; one component gives the regular-wave plate's envelope; the
 cascade breaks first where and when the envelope peaks, and not at all below it; a shorter piece
-bends less; bad case files are named. Run with Debian's /usr/bin/python3 (numpy, yaml)."""
+bends less; bad case files are named. Run with PYTHONPATH=tools and Debian's /usr/bin/python3 (numpy, yaml)."""
 import os
 import subprocess
 import sys
@@ -10,11 +10,12 @@ import unittest
 
 import numpy as np
 
+from floe_post import floe_response as lfr
+from floe_post import focused as fge
+from floe_post import plate as hydroelastic_floe
+
 TOOLS = os.path.join(os.path.dirname(__file__), "..", "..", "tools")
 CASES = os.path.join(os.path.dirname(__file__), "..", "..", "cases", "paper")
-sys.path.insert(0, TOOLS)
-import focused_group_envelope as fge  # noqa: E402
-import hydroelastic_floe  # noqa: E402
 
 
 def focused(**changes):
@@ -58,7 +59,7 @@ class FocusedGroupEnvelope(unittest.TestCase):
         # is x - 1 D along the floe.
         case = focused(E=100.0, rho_i=1.0)
         D = case["D"]
-        r = fge.lfr.PlateResponse(case, fge.spectrum(case), start=1.0 * D, length=2.0 * D, samples=101, modes=20)
+        r = lfr.PlateResponse(case, fge.spectrum(case), start=1.0 * D, length=2.0 * D, samples=101, modes=20)
         a = case["A_f"] / case["components"]
         inner = (r.x > 0.2 * D) & (r.x < 1.8 * D)
         for tau in (0.0, 0.9):
@@ -93,12 +94,12 @@ class FocusedGroupEnvelope(unittest.TestCase):
         self.assertLess(abs(tau - when[i]), 2.0 * np.pi / r.omega.max() / 20)
 
     def test_bad_case_files_are_named(self):
-        script = os.path.join(TOOLS, "focused_group_envelope.py")
-        out = subprocess.run(["/usr/bin/python3", script, os.path.join(CASES, "case_a.yaml")],
+        script = [os.path.join(TOOLS, "research.py"), "focused_group_envelope"]
+        out = subprocess.run(["/usr/bin/python3", *script, os.path.join(CASES, "case_a.yaml")],
                              capture_output=True, text=True)
         self.assertNotEqual(out.returncode, 0)
         self.assertIn("fluid.wavemaker.type is 'regular'; expected focused", out.stderr)
-        out = subprocess.run(["/usr/bin/python3", script, os.path.join(CASES, "focused_a005.yaml"), "--window", "0"],
+        out = subprocess.run(["/usr/bin/python3", *script, os.path.join(CASES, "focused_a005.yaml"), "--window", "0"],
                              capture_output=True, text=True)
         self.assertNotEqual(out.returncode, 0)
         self.assertIn("--window 0: expected a positive time", out.stderr)

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""tools/focused_tank_geometry.py: the ideal group crests at A_f at the focus; away from the ramp
+"""floe_post.research.focused_tank_geometry: the ideal group crests at A_f at the focus; away from the ramp
 and the floe's reflection the field depends on x - x_f and t - t_f alone, so a shorter tank
 gives the same group; a focus too soon after the ramp lacks its slow components; the piston
 sends the floe's reflection back with the phase of its round trip; bad geometries are named.
-Run with Debian's /usr/bin/python3 (numpy, yaml)."""
+Run with PYTHONPATH=tools and Debian's /usr/bin/python3 (numpy, yaml)."""
 import copy
 import math
 import os
@@ -15,8 +15,7 @@ import numpy as np
 
 TOOLS = os.path.join(os.path.dirname(__file__), "..", "..", "tools")
 CASE = os.path.join(os.path.dirname(__file__), "..", "..", "cases", "paper", "focused_a010.yaml")
-sys.path.insert(0, TOOLS)
-import focused_tank_geometry as ftg  # noqa: E402
+from floe_post.research import focused_tank_geometry as ftg  # noqa: E402
 
 
 class FocusedTankGeometry(unittest.TestCase):
@@ -120,13 +119,13 @@ class FocusedTankGeometry(unittest.TestCase):
             with self.assertRaises(ValueError) as e:
                 self.geometry(text)
             self.assertIn(words, str(e.exception))
-        r = subprocess.run([sys.executable, os.path.join(TOOLS, "focused_tank_geometry.py"), CASE,
+        r = subprocess.run([sys.executable, os.path.join(TOOLS, "research.py"), "focused_tank_geometry", CASE,
                             "--geometry", "x_focus=40"], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("focused_tank_geometry: --geometry: the focus 40 D lies off the floe", r.stderr)
 
     def test_prints_the_case_files_own_tank_first_at_no_difference(self):
-        r = subprocess.run([sys.executable, os.path.join(TOOLS, "focused_tank_geometry.py"), CASE,
+        r = subprocess.run([sys.executable, os.path.join(TOOLS, "research.py"), "focused_tank_geometry", CASE,
                             "--geometry", "left_edge=4 x_focus=5.875 t_focus=33 ramp_periods=1"],
                            capture_output=True, text=True)
         self.assertEqual(r.returncode, 0, r.stderr)

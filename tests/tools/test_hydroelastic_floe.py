@@ -1,8 +1,8 @@
 #!/usr/bin/python3
-"""tools/hydroelastic_floe.py: the linear plate-in-waves solution conserves energy, meets its
+"""floe_post.plate: the linear plate-in-waves solution conserves energy, meets its
 free-edge conditions (and a hinge its own), converges in the number of evanescent modes, goes
 to open water for a vanishing plate and to the floe's own heave for a short stiff one; a case it
-cannot solve is refused by name. Run with Debian's /usr/bin/python3 (numpy, yaml)."""
+cannot solve is refused by name. Run with PYTHONPATH=tools and Debian's /usr/bin/python3 (numpy, yaml)."""
 import os
 import subprocess
 import sys
@@ -13,8 +13,9 @@ import numpy as np
 
 TOOLS = os.path.join(os.path.dirname(__file__), "..", "..", "tools")
 CASES = os.path.join(os.path.dirname(__file__), "..", "..", "cases", "paper")
-sys.path.insert(0, TOOLS)
-import hydroelastic_floe as hf  # noqa: E402
+TOOL = [sys.executable, os.path.join(TOOLS, "research.py"), "hydroelastic_floe"]
+
+from floe_post import plate as hf  # noqa: E402
 
 
 class HydroelasticFloe(unittest.TestCase):
@@ -121,7 +122,7 @@ class HydroelasticFloe(unittest.TestCase):
             hf.solve(1.0, 0.4, 0.5, 1e9, 0.3, 900, 10.0, 10)
 
     def test_a_solitary_case_is_refused_by_name(self):
-        out = subprocess.run([sys.executable, os.path.join(TOOLS, "hydroelastic_floe.py"),
+        out = subprocess.run([*TOOL,
                               os.path.join(CASES, "solitary_h030.yaml")], capture_output=True, text=True)
         self.assertNotEqual(out.returncode, 0)
         self.assertIn("fluid.wavemaker.type is 'solitary'; expected regular", out.stderr)
@@ -133,7 +134,7 @@ class HydroelasticFloe(unittest.TestCase):
                 text = f.read().replace("youngs_modulus: 18.5125 MPa", "youngs_modulus: 18.5 GPa")
             with open(path, "w") as f:
                 f.write(text)
-            out = subprocess.run([sys.executable, os.path.join(TOOLS, "hydroelastic_floe.py"), path],
+            out = subprocess.run([*TOOL, path],
                                  capture_output=True, text=True)
             self.assertNotEqual(out.returncode, 0)
             self.assertIn("ice.material.youngs_modulus = '18.5 GPa'", out.stderr)
@@ -151,7 +152,7 @@ class HydroelasticFloe(unittest.TestCase):
                 path = os.path.join(tmp, "bad.yaml")
                 with open(path, "w") as f:
                     f.write(text.replace(old, new))
-                out = subprocess.run([sys.executable, os.path.join(TOOLS, "hydroelastic_floe.py"), path],
+                out = subprocess.run([*TOOL, path],
                                      capture_output=True, text=True)
                 self.assertNotEqual(out.returncode, 0)
                 self.assertIn(message, out.stderr)

@@ -1,8 +1,7 @@
 #!/usr/bin/python3
 """tools/plot_run.py on a synthetic output folder: the plots it writes, the floe panel of a
 snapshot, the probes named by their x from the run's case.yaml, the pieces and the fragments.
-Run with Debian's /usr/bin/python3 (h5py, matplotlib, yaml)."""
-import importlib.util
+Run with PYTHONPATH=tools and Debian's /usr/bin/python3 (h5py, matplotlib, yaml)."""
 import os
 import subprocess
 import sys
@@ -12,10 +11,9 @@ import unittest
 import h5py
 import numpy as np
 
+from floe_post import run_plots as plot_run
+
 TOOL = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "plot_run.py")
-spec = importlib.util.spec_from_file_location("plot_run", TOOL)
-plot_run = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(plot_run)
 
 
 class PlotRun(unittest.TestCase):

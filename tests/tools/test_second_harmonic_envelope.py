@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""tools/second_harmonic_envelope.py: the free beam meets its equation and free ends; a soft floe
+"""floe_post.research.second_harmonic_envelope: the free beam meets its equation and free ends; a soft floe
 follows the Stokes wave with the wave's curvature and fibre stress; the plate answers in the
 elevation's phase; the Stokes wave alone bends a floe symmetrically and the free harmonic does
 not; the harmonics' numbers are Stokes's and the dispersion relation's; bad options are named.
-Run with Debian's /usr/bin/python3 (numpy, yaml)."""
+Run with PYTHONPATH=tools and Debian's /usr/bin/python3 (numpy, yaml)."""
 import math
 import os
 import subprocess
@@ -14,9 +14,9 @@ import numpy as np
 
 TOOLS = os.path.join(os.path.dirname(__file__), "..", "..", "tools")
 CASES = os.path.join(os.path.dirname(__file__), "..", "..", "cases", "paper")
-sys.path.insert(0, TOOLS)
-import hydroelastic_floe  # noqa: E402
-import second_harmonic_envelope as she  # noqa: E402
+from floe_post import plate as hydroelastic_floe  # noqa: E402
+from floe_post import waves  # noqa: E402
+from floe_post.research import second_harmonic_envelope as she  # noqa: E402
 
 G = 9.81
 
@@ -27,10 +27,10 @@ class SecondHarmonicEnvelope(unittest.TestCase):
 
     def test_wavenumber_and_stokes_ratio(self):
         for omega, h in ((2.0, 0.4), (6.0, 0.4), (20.0, 0.4), (1.0, 5.0)):
-            k = she.wavenumber(omega, h, G)
+            k = waves.wavenumber(omega, h, G)
             self.assertAlmostEqual(G * k * math.tanh(k * h) / omega**2, 1.0, places=12)
         # Deep water: a_2 = k a^2 / 2.
-        self.assertAlmostEqual(she.stokes_bound_ratio(2.0, 0.01, 50.0), 2.0 * 0.01 / 2.0, places=12)
+        self.assertAlmostEqual(waves.stokes_bound_ratio(2.0, 0.01, 50.0), 2.0 * 0.01 / 2.0, places=12)
         # Case B: the a_2 / a = 0.071 and the 6.56 D beat of docs/notes/validation-notebook.md (session 13).
         wave = she.components(self.case_b)
         self.assertAlmostEqual(wave["bound_ratio"], 0.0712, places=4)
@@ -71,7 +71,7 @@ class SecondHarmonicEnvelope(unittest.TestCase):
         k, w, a, th = wave["k"], case["omega"], case["A"], case["th"]
         m = case["rho_i"] * th
         h1, h2 = (1.0 / (1.0 - m * (n * w) ** 2 / (1000.0 * G)) for n in (1, 2))
-        a2 = a * she.stokes_bound_ratio(k, a, case["h"])
+        a2 = a * waves.stokes_bound_ratio(k, a, case["h"])
         theta = np.linspace(0, 2 * math.pi, 20001)
         hog = (k**2 * a * h1 * np.cos(theta) + 4 * k**2 * a2 * h2 * np.cos(2 * theta)).max()
         sag = (-k**2 * a * h1 * np.cos(theta) - 4 * k**2 * a2 * h2 * np.cos(2 * theta)).max()
@@ -88,7 +88,7 @@ class SecondHarmonicEnvelope(unittest.TestCase):
         case = dict(self.soft_floe(E=100.0, rho_i=0.1), L=4.0)
         x = np.linspace(0.0, case["L"], 9)[1:-1]  # the free ends carry no moment
         for omega in (case["omega"], 2 * case["omega"]):
-            k = she.wavenumber(omega, case["h"], G)
+            k = waves.wavenumber(omega, case["h"], G)
             np.testing.assert_allclose(she.plate_curvature(case, omega, x), -k**2 * np.exp(1j * k * x),
                                        rtol=1e-3, atol=1e-3 * k**2)
 
@@ -123,15 +123,15 @@ class SecondHarmonicEnvelope(unittest.TestCase):
         self.assertAlmostEqual(she.edge_phase(wave, wave["beat_length"] / 4), 1.5 * math.pi, places=9)
 
     def test_bad_options_are_named(self):
-        tool = os.path.join(TOOLS, "second_harmonic_envelope.py")
+        tool = [os.path.join(TOOLS, "research.py"), "second_harmonic_envelope"]
         for option, words in ((["--free-ratio", "-0.1"], "--free-ratio -0.1: expected a ratio >= 0"),
                               (["--phases", "0"], "--phases 0: expected at least 1"),
                               (["--edges", "8,x"], "--edges '8,x': expected distances in D")):
-            out = subprocess.run([sys.executable, tool, os.path.join(CASES, "case_b.yaml"), *option],
+            out = subprocess.run([sys.executable, *tool, os.path.join(CASES, "case_b.yaml"), *option],
                                  capture_output=True, text=True)
             self.assertNotEqual(out.returncode, 0)
             self.assertIn(words, out.stderr)
-        out = subprocess.run([sys.executable, tool, os.path.join(CASES, "solitary_h030.yaml")],
+        out = subprocess.run([sys.executable, *tool, os.path.join(CASES, "solitary_h030.yaml")],
                              capture_output=True, text=True)
         self.assertNotEqual(out.returncode, 0)
         self.assertIn("expected regular", out.stderr)

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
-"""tools/second_harmonic_split.py on synthetic probe records: a known wave, its bound harmonic
+"""floe_post.research.second_harmonic_split on synthetic probe records: a known wave, its bound harmonic
 (2 k), a free harmonic (k_2) and a reflected wave are recovered from seven probes with uneven
 time steps; the default window waits for the free harmonic's full height; cases it cannot split
-are refused by name. Run with Debian's /usr/bin/python3 (numpy, yaml)."""
+are refused by name. Run with PYTHONPATH=tools and Debian's /usr/bin/python3 (numpy, yaml)."""
 import json
 import math
 import os
@@ -12,11 +12,10 @@ import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
-import second_harmonic_split as shs  # noqa: E402
-from wave_reflection import group_velocity, wave_number  # noqa: E402
+from floe_post.research import second_harmonic_split as shs
+from floe_post.waves import group_velocity, wavenumber as wave_number
 
-TOOL = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "second_harmonic_split.py")
+TOOL = [sys.executable, os.path.join(os.path.dirname(__file__), "..", "..", "tools", "research.py"), "second_harmonic_split"]
 D = 9.81  # m, so that sqrt(D/g) = 1 s
 PROBES = [1.5, 2.25, 3.0, 3.75, 4.5, 5.25, 6.0]
 T = 7.43
@@ -69,7 +68,7 @@ class SecondHarmonicSplit(unittest.TestCase):
         write_run(self.run, case_text(second_order=False), self.wave(0.05 * D, 0.07, 0.035))
         write_run(other, case_text(), self.wave(0.05 * D, 0.07, 0.0175))
         x_m = shs.madsen_stroke(0.1 * D, self.k * D, D)
-        out = subprocess.run([sys.executable, TOOL, self.run, "--calibrate", other, "--json"],
+        out = subprocess.run([*TOOL, self.run, "--calibrate", other, "--json"],
                              capture_output=True, text=True)
         self.assertEqual(out.returncode, 0, out.stderr)
         cal = json.loads(out.stdout)
@@ -82,7 +81,7 @@ class SecondHarmonicSplit(unittest.TestCase):
         write_run(other, text, self.wave(0.05 * D, 0.07, 0.0175))
         self.assertAlmostEqual(shs.calibrate(shs.analyse(self.run), shs.analyse(other))[0] / (2 * x_m), 1.0, delta=2e-3)
         # Two runs with the same stroke cannot calibrate.
-        out = subprocess.run([sys.executable, TOOL, self.run, "--calibrate", self.run], capture_output=True, text=True)
+        out = subprocess.run([*TOOL, self.run, "--calibrate", self.run], capture_output=True, text=True)
         self.assertNotEqual(out.returncode, 0)
         self.assertIn("both runs have the same 2-omega stroke", out.stderr)
 
@@ -138,7 +137,7 @@ class SecondHarmonicSplit(unittest.TestCase):
 
     def test_the_command_line_prints_the_split(self):
         write_run(self.run, case_text(second_order=False), self.wave(0.05 * D, 0.07, 0.035))
-        out = subprocess.run([sys.executable, TOOL, self.run], capture_output=True, text=True)
+        out = subprocess.run([*TOOL, self.run], capture_output=True, text=True)
         self.assertEqual(out.returncode, 0, out.stderr)
         self.assertIn("first-order piston", out.stdout)
         self.assertIn("free harmonic  |A_f| / a = 0.035", out.stdout)
@@ -146,20 +145,20 @@ class SecondHarmonicSplit(unittest.TestCase):
     def test_refuses_too_few_probes_a_non_regular_case_and_a_short_run(self):
         probes = [1.5, 3.0]
         write_run(self.run, case_text(probes), self.wave(0.05 * D, 0.07, 0.0), probes)
-        out = subprocess.run([sys.executable, TOOL, self.run], capture_output=True, text=True)
+        out = subprocess.run([*TOOL, self.run], capture_output=True, text=True)
         self.assertNotEqual(out.returncode, 0)
         self.assertIn("has 2 probe(s) in fluid.probes; the split needs at least 3", out.stderr)
         write_run(self.run, case_text(kind="solitary"), self.wave(0.05 * D, 0.07, 0.0))
-        out = subprocess.run([sys.executable, TOOL, self.run], capture_output=True, text=True)
+        out = subprocess.run([*TOOL, self.run], capture_output=True, text=True)
         self.assertIn("expected a regular-wave case", out.stderr)
         write_run(self.run, case_text(), self.wave(0.05 * D, 0.07, 0.0), t_end=30.0)
-        out = subprocess.run([sys.executable, TOOL, self.run], capture_output=True, text=True)
+        out = subprocess.run([*TOOL, self.run], capture_output=True, text=True)
         self.assertIn("holds no whole period", out.stderr)
 
     def test_refuses_probes_too_close_to_tell_the_harmonics_apart(self):
         probes = [3.0, 3.05, 3.1]
         write_run(self.run, case_text(probes), self.wave(0.05 * D, 0.07, 0.0), probes)
-        out = subprocess.run([sys.executable, TOOL, self.run], capture_output=True, text=True)
+        out = subprocess.run([*TOOL, self.run], capture_output=True, text=True)
         self.assertNotEqual(out.returncode, 0)
         self.assertIn("cannot tell the", out.stderr)
 

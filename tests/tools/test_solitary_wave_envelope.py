@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""tools/solitary_wave_envelope.py (and tools/linear_floe_response.py under it): the components
+"""floe_post.solitary (and floe_post.floe_response under it): the components
 rebuild the sech^2 record at the floe's edge; a soft, light floe, or a piece of it, bends as the
 linear surface does, and under a long low wave as the linear crest's curvature (long-wave
 dispersion to first order);
 the crest time is Goring's; both cascades break away from the ends and earlier breaks, in time;
-bad input is named. Run with Debian's /usr/bin/python3 (numpy, yaml)."""
+bad input is named. Run with PYTHONPATH=tools and Debian's /usr/bin/python3 (numpy, yaml)."""
 import math
 import os
 import subprocess
@@ -15,9 +15,8 @@ import numpy as np
 
 TOOLS = os.path.join(os.path.dirname(__file__), "..", "..", "tools")
 CASES = os.path.join(os.path.dirname(__file__), "..", "..", "cases", "paper")
-sys.path.insert(0, TOOLS)
-import linear_floe_response as lfr  # noqa: E402
-import solitary_wave_envelope as swe  # noqa: E402
+from floe_post import floe_response as lfr  # noqa: E402
+from floe_post import solitary as swe  # noqa: E402
 
 
 def solitary(name="solitary_h030", **changes):
@@ -115,12 +114,12 @@ class SolitaryWaveEnvelope(unittest.TestCase):
         self.assertEqual(lfr.hinged_cascade(case, waves, 100.0 * threshold, *window, chip, modes=20), [])
 
     def test_bad_input_is_named(self):
-        script = os.path.join(TOOLS, "solitary_wave_envelope.py")
-        out = subprocess.run(["/usr/bin/python3", script, os.path.join(CASES, "case_a.yaml")],
+        script = [os.path.join(TOOLS, "research.py"), "solitary_wave_envelope"]
+        out = subprocess.run(["/usr/bin/python3", *script, os.path.join(CASES, "case_a.yaml")],
                              capture_output=True, text=True)
         self.assertNotEqual(out.returncode, 0)
         self.assertIn("fluid.wavemaker.type is 'regular'; expected solitary", out.stderr)
-        out = subprocess.run(["/usr/bin/python3", script, os.path.join(CASES, "solitary_h015.yaml"),
+        out = subprocess.run(["/usr/bin/python3", *script, os.path.join(CASES, "solitary_h015.yaml"),
                               "--left-edge", "-1"], capture_output=True, text=True)
         self.assertNotEqual(out.returncode, 0)
         self.assertIn("--left-edge -1: expected a distance from the paddle", out.stderr)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""tools/wave_reflection.py on synthetic probe records: a known incident and reflected wave (with a
+"""floe_post.reflection on synthetic probe records: a known incident and reflected wave (with a
 second harmonic and uneven time steps) is separated period by period, a reflection that starts
 late shows in the periods after it, and cases it cannot separate are refused by name. Run with
 Debian's /usr/bin/python3 (numpy, yaml)."""
@@ -11,10 +11,9 @@ import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
-import wave_reflection  # noqa: E402
+from floe_post import reflection, waves
 
-TOOL = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "wave_reflection.py")
+TOOL = [sys.executable, os.path.join(os.path.dirname(__file__), "..", "..", "tools", "research.py"), "wave_reflection"]
 D = 9.81  # m, so that sqrt(D/g) = 1 s and times read the same in both units
 
 
@@ -42,7 +41,7 @@ class WaveReflection(unittest.TestCase):
         self.tmp = tempfile.TemporaryDirectory()
         self.run_dir = self.tmp.name
         self.omega = 2 * math.pi / 6.0
-        self.k = wave_reflection.wave_number(self.omega, D, 9.81)
+        self.k = waves.wavenumber(self.omega, D, 9.81)
 
     def tearDown(self):
         self.tmp.cleanup()
@@ -60,12 +59,12 @@ class WaveReflection(unittest.TestCase):
     def test_dispersion_relation_and_its_limits(self):
         self.assertAlmostEqual(self.omega ** 2, 9.81 * self.k * math.tanh(self.k * D), places=12)
         # Shallow water: c_g -> sqrt(g D); deep water: c_g -> g / (2 omega).
-        self.assertAlmostEqual(wave_reflection.group_velocity(1e-3, D, 9.81) / math.sqrt(9.81 * D), 1.0, places=5)
-        self.assertAlmostEqual(wave_reflection.group_velocity(50.0, D, 9.81) / (9.81 / 100.0), 1.0, places=6)
+        self.assertAlmostEqual(waves.group_velocity(1e-3, D, 9.81) / math.sqrt(9.81 * D), 1.0, places=5)
+        self.assertAlmostEqual(waves.group_velocity(50.0, D, 9.81) / (9.81 / 100.0), 1.0, places=6)
 
     def test_separates_a_known_incident_and_reflected_wave(self):
         write_run(self.run_dir, regular_case(), self.wave(0.05 * D, 0.3 * 0.05 * D))
-        w, start, stop, rows = wave_reflection.periods(self.run_dir)
+        w, start, stop, rows = reflection.periods(self.run_dir)
         # Full height at the farther probe: start + ramp + 7.5 D / c_g.
         self.assertAlmostEqual(start, 5 + 12 + 7.5 * D / w["cg"], places=9)
         self.assertGreaterEqual(len(rows), 6)
@@ -75,7 +74,7 @@ class WaveReflection(unittest.TestCase):
 
     def test_a_reflection_that_arrives_late_shows_in_the_periods_after_it(self):
         write_run(self.run_dir, regular_case(), self.wave(0.05 * D, 0.5 * 0.05 * D, ref_from=45.0))
-        r = subprocess.run([sys.executable, TOOL, self.run_dir, "--from", "20"], capture_output=True, text=True)
+        r = subprocess.run([*TOOL, self.run_dir, "--from", "20"], capture_output=True, text=True)
         self.assertEqual(r.returncode, 0, r.stderr)
         table = [line.split() for line in r.stdout.splitlines() if line[:14].strip().replace(".", "").isdigit()]
         before = [float(row[2]) for row in table if float(row[0]) + 6 <= 45.0]
@@ -88,19 +87,19 @@ class WaveReflection(unittest.TestCase):
     def test_cases_it_cannot_separate_are_refused_by_name(self):
         eta = self.wave(0.05 * D, 0.0)
         write_run(self.run_dir, regular_case(kind="solitary"), eta, t_end=1.0)
-        r = subprocess.run([sys.executable, TOOL, self.run_dir], capture_output=True, text=True)
+        r = subprocess.run([*TOOL, self.run_dir], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("fluid.wavemaker.type is 'solitary'; expected a regular-wave case", r.stderr)
         half = math.pi / self.k / D  # probes half a wavelength apart
         write_run(self.run_dir, regular_case(probes=f"[4 D, {4 + half!r} D]"), eta, t_end=1.0)
-        r = subprocess.run([sys.executable, TOOL, self.run_dir], capture_output=True, text=True)
+        r = subprocess.run([*TOOL, self.run_dir], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("0.5 wavelengths apart", r.stderr)
         write_run(self.run_dir, regular_case(probes="[4 D]"), eta, t_end=1.0)
-        r = subprocess.run([sys.executable, TOOL, self.run_dir], capture_output=True, text=True)
+        r = subprocess.run([*TOOL, self.run_dir], capture_output=True, text=True)
         self.assertIn("has 1 probe(s) in fluid.probes; --probes 0,1 needs two different ones", r.stderr)
         write_run(self.run_dir, regular_case(), eta, t_end=10.0)
-        r = subprocess.run([sys.executable, TOOL, self.run_dir], capture_output=True, text=True)
+        r = subprocess.run([*TOOL, self.run_dir], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("holds no whole period", r.stderr)
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""tools/yield_events.py on a synthetic time series: the yield events, the closest approach and
+"""floe_post.research.yield_events on a synthetic time series: the yield events, the closest approach and
 the pressures in the window before each, the baseline, and bad folders refused by name. Run with
 Debian's /usr/bin/python3 (numpy, yaml)."""
 import os
@@ -8,14 +8,14 @@ import sys
 import tempfile
 import unittest
 
-TOOL = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "yield_events.py")
+TOOL = [sys.executable, os.path.join(os.path.dirname(__file__), "..", "..", "tools", "research.py"), "yield_events"]
 COLUMNS = ["t_s", "macro_step", "max_plastic_strain", "force_x_N", "force_y_N", "ice_max_principal_stress_Pa",
            "ice_max_principal_stress_x_m", "ice_max_principal_stress_along_m",
            "fluid_ice_gap_min_over_dx", "fluid_near_ice_fluid_pressure_max_Pa", "fluid_dummy_pressure_max_Pa"]
 
 
 def run_tool(folder, *args):
-    return subprocess.run([sys.executable, TOOL, folder, *args], capture_output=True, text=True)
+    return subprocess.run([*TOOL, folder, *args], capture_output=True, text=True)
 
 
 class YieldEvents(unittest.TestCase):

@@ -1,22 +1,17 @@
-#!/usr/bin/python3
 """How far a crack in the floe has opened, and whether water has come into it, per ice snapshot
 of a run: the separation model's effect (paper Section 5.1.6, Fig. 17) as numbers.
 
 At a place ALONG the floe (from its up-wave edge), the pairs of ice particles that were
 horizontal neighbours on the start lattice (one row, dx apart) within dx of the place are the
 pairs across the crack; a crack need not run straight down, so each row's opening is the
-largest of its pairs' (a pair's length now minus dx). The table gives, per snapshot, the
-smallest and the largest row opening (the smallest is the opening through the whole
-thickness) and the fluid particles in the openings: those inside a pair's segment, more than
-dx/2 from both of its ends and within dx/2 of the segment's line.
+largest of its pairs' (a pair's length now minus dx). Per snapshot: the smallest and the largest
+row opening (the smallest is the opening through the whole thickness) and the fluid particles
+in the openings: those inside a pair's segment, more than dx/2 from both of its ends and within
+dx/2 of the segment's line.
 
 The place defaults to the run's first fracture event (fracture_events.csv), else its breaking
 point (summary.json). The first ice snapshot must be the start lattice (snapshot 0 at t = 0).
-
-  tools/crack_opening.py RUN_DIR [--at ALONG_OVER_D] [--every K]
-
-Run with Debian's /usr/bin/python3 (numpy, h5py, yaml)."""
-import argparse
+"""
 import csv
 import json
 import os
@@ -24,8 +19,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import run_folder  # noqa: E402
+from floe_post import run_folder
 
 TOOL = "crack_opening"
 
@@ -141,24 +135,3 @@ def opening_series(run, along_over_d=None, every=1, last_only=False):
         lo, hi, wet = opening_at(ix, iy, pairs, dx, fx, fy)
         rows.append((t / t_unit, lo, hi, wet))
     return along_over_d, what, dx, rows
-
-
-def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("run", help="a run's output folder")
-    p.add_argument("--at", type=float, help="the place, along the floe from its up-wave edge, in D")
-    p.add_argument("--every", type=int, default=1, help="every K-th snapshot (default 1)")
-    a = p.parse_args()
-    if a.every < 1:
-        p.error(f"--every {a.every}: expected a whole number of at least 1")
-    place, what, dx, rows = opening_series(a.run, a.at, a.every)
-    print(f"crack at {place:.4g} D from the up-wave edge ({what}); openings in mm and in dx")
-    print(f"{'t / sqrt(D/g)':>14} {'smallest':>16} {'largest':>16} {'fluid in it':>12}")
-    for t, lo, hi, wet in rows:
-        wet_text = "-" if wet is None else str(wet)
-        print(f"{t:14.3f} {lo * 1e3:9.2f} ({lo / dx:4.2f}) {hi * 1e3:9.2f} ({hi / dx:4.2f}) {wet_text:>12}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,14 +1,12 @@
-#!/usr/bin/python3
 """A floe's linear response in time to an incident wave of many regular components, and where
 it breaks first.
 
 The incident elevation along the whole floe (x from its up-wave edge, tau a time of the wave's
 own) is eta(x, tau) = Re sum_n A_n exp(i k_n x - i w_n tau): A_n is each component's complex
 amplitude at the floe's up-wave edge, k_n the open-water wavenumber of w_n. The floe, or a piece
-of it starting at `start`, is a free thin elastic plate (tools/hydroelastic_floe.py); each
-component is solved with the waves the plate reflects and radiates, and the curvatures are
-summed in time. Used by tools/focused_group_envelope.py (Fig. 22) and
-tools/solitary_wave_envelope.py (Fig. 19).
+of it starting at `start`, is a free thin elastic plate (floe_post.plate); each component is
+solved with the waves the plate reflects and radiates, and the curvatures are summed in time.
+Used by floe_post.focused (Fig. 22) and floe_post.solitary (Fig. 19).
 
 The breaking cascade, under stated assumptions: the floe breaks where and when a piece first
 reaches the strength, and each part goes on as a free plate of its own in the same incident
@@ -17,14 +15,12 @@ wave. The neighbours' scattering is left out, and each new piece takes its stead
 end would cut off a chip (floe::ice::kChipMarginSpacings) and is not looked for.
 """
 import math
-import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import hydroelastic_floe  # noqa: E402
-from second_harmonic_envelope import wavenumber  # noqa: E402
+from floe_post import plate
+from floe_post.waves import wavenumber
 
 CHIP_MARGIN_SPACINGS = 4.0  # floe::ice::kChipMarginSpacings
 
@@ -51,7 +47,7 @@ class Spectrum:
 
 def particle_rows(reader):
     """The floe's particle spacing, rows through its thickness and strength reading, from a
-    hydroelastic_floe.CaseReader: {"dx", "rows", "strength_at"}."""
+    floe_post.run_folder.CaseReader: {"dx", "rows", "strength_at"}."""
     doc, tool, path = reader.doc, reader.tool, reader.path
     at = ((doc.get("ice") or {}).get("material") or {}).get("flexural_strength_at", "particles")
     if at not in ("particles", "surface"):
@@ -107,9 +103,9 @@ class PlateResponse:
         self.omega, self.k = spectrum.omega, spectrum.k
         rows = []
         for w, k, a in zip(self.omega, self.k, spectrum.amplitude):
-            sol = hydroelastic_floe.solve(self.length, case["h"], case["th"], case["E"], case["nu"],
+            sol = plate.solve(self.length, case["h"], case["th"], case["E"], case["nu"],
                                           case["rho_i"], w, modes, g=case["g"], hinges=self.hinges)
-            # hydroelastic_floe's deflection is per metre of the incident wave's real amplitude
+            # plate.solve's deflection is per metre of the incident wave's real amplitude
             # omega / g of a unit potential, whose complex elevation is i omega / g (eta = -Phi_t
             # / g): / 1j makes it per metre of complex elevation e^{i k x - i w t} at the piece's
             # edge, where this component's amplitude is a e^{i k start}.
@@ -201,7 +197,7 @@ def cascade(case, spectrum, threshold, tau_from, tau_to, margin, most=24, modes=
 
 
 def hinged_cascade(case, spectrum, threshold, tau_from, tau_to, margin, most=24, samples=201, modes=40):
-    """As cascade, but a break is a hinge (tools/hydroelastic_floe.py: deflection and shear go on
+    """As cascade, but a break is a hinge (floe_post.plate: deflection and shear go on
     across it, no moment): the floe stays one plate, and the next break is where and when it first
     reaches the threshold farther than `margin` from its ends and from every hinge. The other
     limit of a crack through the thickness: the SPH's yielded section carries shear and some

@@ -1,40 +1,31 @@
-#!/usr/bin/python3
-"""Linear hydroelastic reference for a floe in regular waves: where does it bend most?
+"""Linear hydroelastic plate: a floe in regular waves, and where it bends most.
 
 A free thin elastic plate of length L floats on water of depth h (its draft neglected) in a
 regular incident wave. Linear potential flow with the plate's dispersion relation, solved by
 eigenfunction matching at the two edges (Fox & Squire 1994; Kohout & Meylan 2008). Unlike the
 free beam of `floecoupler check` (incident pressure only), this keeps the wave the floe
 reflects and the waves it radiates, so its bending envelope need not be symmetric about the
-floe's middle. It answers where linear theory puts the largest surface stress, and how large
-it is, for a case's floe and wave. `floecoupler check` prints the same model's numbers
+floe's middle. `floecoupler check` prints the same model's numbers
 (ice_service/src/hydroelastic_plate.cpp; a test holds the two to each other).
-
-    tools/hydroelastic_floe.py cases/paper/case_b.yaml [--modes 40] [--json]
 
 Conventions: x from the up-wave edge, z up from the still water level, Phi = Re(phi e^{-i w t}).
 Open water: phi_z = K phi at z = 0, K = w^2 / g. Under the plate:
 (beta d_x^4 + 1 - gamma K) phi_z = K phi, beta = E' I / (rho_w g), gamma = rho_I th / rho_w,
 E' = E / (1 - nu^2) (plane strain, as the SPH floe and check's beam).
 """
-import argparse
-import json
 import math
-import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_folder import depth_and_gravity, length_m, load_case_file, time_s  # noqa: E402
+from floe_post.run_folder import CaseReader
+from floe_post.waves import wavenumber
+
+TOOL = "hydroelastic_floe"
 
 
 def open_water_roots(K, h, modes):
     """k0 > 0 with k tanh(kh) = K, then i kappa_n with kappa tan(kappa h) = -K, n = 1..modes."""
-    hi = 1.0 / h
-    while hi * math.tanh(hi * h) < K:
-        hi *= 2.0
-    roots = [complex(_bisect(lambda k: k * math.tanh(k * h) - K, 0.0, hi), 0.0)]
+    roots = [complex(wavenumber(math.sqrt(K), h, 1.0), 0.0)]  # K = omega^2 / g: g = 1, omega^2 = K
     for n in range(1, modes + 1):
         roots.append(1j * _evanescent(n, h, lambda q: K / q))
     return np.array(roots)
@@ -278,109 +269,11 @@ def bending_envelope(case, modes=40, samples=801):
     return x, stress, sol, i
 
 
-def _stress_pa(value, key):
-    """'138.65 MPa', '29.5 kPa', '12 Pa' or a bare number of pascals."""
-    scale = {"MPa": 1e6, "kPa": 1e3, "Pa": 1.0}
-    try:
-        if isinstance(value, str):
-            number, _, unit = value.strip().partition(" ")
-            return float(number) * scale[unit.strip() or "Pa"]
-        return float(value)
-    except (KeyError, ValueError):
-        sys.exit(f"hydroelastic_floe: {key} = {value!r}: expected a stress, 'N MPa', 'N kPa' or pascals")
-
-
-class CaseReader:
-    """Reads a case file's values in SI units for a wavemaker of type `kind`; every failure exits
-    naming the key that is missing, unreadable or out of range."""
-
-    def __init__(self, path, tool, kind):
-        self.path, self.tool, self.kind = path, tool, kind
-        self.doc = load_case_file(path, tool)
-        self.D, self.g = depth_and_gravity(self.doc, tool, path)
-        found = self.get("fluid.wavemaker.type")
-        if found != kind:
-            sys.exit(f"{tool}: {path}: fluid.wavemaker.type is {found!r}; expected {kind}")
-
-    def get(self, dotted):
-        node = self.doc
-        for part in dotted.split("."):
-            if not isinstance(node, dict) or node.get(part) is None:
-                sys.exit(f"{self.tool}: {self.path} lacks {dotted}; expected a {self.kind}-wave case")
-            node = node[part]
-        return node
-
-    def number(self, dotted, low=0.0, high=math.inf):
-        try:
-            v = float(self.get(dotted))
-        except (TypeError, ValueError):
-            sys.exit(f"{self.tool}: {self.path}: {dotted} = {self.get(dotted)!r}: expected a number")
-        if not (low < v < high):
-            sys.exit(f"{self.tool}: {self.path}: {dotted} = {v:g}: expected a value in ({low:g}, {high:g})")
-        return v
-
-    def positive(self, key, v):
-        if not v > 0:
-            sys.exit(f"{self.tool}: {self.path}: {key} = {self.get(key)!r}: expected a positive value")
-        return v
-
-    def length(self, key):
-        return self.positive(key, length_m(self.get(key), self.D, key, self.tool))
-
-    def time(self, key):
-        return self.positive(key, time_s(self.get(key), self.D, self.g, key, self.tool))
-
-    def stress(self, key):
-        return self.positive(key, _stress_pa(self.get(key), key))
-
-    def floe(self):
-        """The floe, its material and the water depth."""
-        name = (self.doc.get("run") or {}).get("name") or os.path.splitext(os.path.basename(self.path))[0]
-        return {"name": str(name), "D": self.D, "g": self.g, "L": self.length("ice.floe.length"),
-                "th": self.length("ice.floe.thickness"), "h": self.length("fluid.water.depth"),
-                "E": self.stress("ice.material.youngs_modulus"),
-                "sigma_f": self.stress("ice.material.flexural_strength"),
-                "nu": self.number("ice.material.poisson_ratio", 0.0, 0.5),
-                "rho_i": self.number("ice.material.density")}
-
-
 def case_from_yaml(path):
     """The floe and wave of a regular-wave case file, in SI units. Exits naming the key that is
     missing, unreadable or not positive."""
-    r = CaseReader(path, "hydroelastic_floe", "regular")
+    r = CaseReader(path, TOOL, "regular")
     case = r.floe()
     case["A"] = 0.5 * r.length("fluid.wavemaker.height")
     case["omega"] = 2.0 * math.pi / r.time("fluid.wavemaker.period")
     return case
-
-
-def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("case", help="a regular-wave case file, e.g. cases/paper/case_b.yaml")
-    p.add_argument("--modes", type=int, default=40, help="evanescent modes per region (40)")
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
-    args = p.parse_args(argv)
-    case = case_from_yaml(args.case)
-    try:
-        x, stress, sol, i = bending_envelope(case, args.modes)
-    except (ValueError, RuntimeError) as e:
-        sys.exit(f"hydroelastic_floe: {args.case}: {e}")
-    D = case["D"]
-    out = {"case": case["name"], "peak_along_m": float(x[i]), "peak_along_over_D": float(x[i] / D),
-           "peak_surface_stress_Pa": float(stress[i]),
-           "peak_over_flexural_strength": float(stress[i] / case["sigma_f"]),
-           "middle_surface_stress_Pa": float(stress[len(x) // 2]),
-           "reflection": abs(sol["R"]), "transmission": abs(sol["T"]),
-           "energy_balance": abs(sol["R"]) ** 2 + abs(sol["T"]) ** 2}
-    if args.json:
-        print(json.dumps(out, indent=2))
-    else:
-        print(f"{case['name']}: largest surface stress {stress[i] / 1e3:.2f} kPa "
-              f"({stress[i] / case['sigma_f']:.2f} sigma_f) at {x[i]:.3f} m ({x[i] / D:.3f} D) "
-              f"from the up-wave edge; at the middle {stress[len(x) // 2] / 1e3:.2f} kPa. "
-              f"|R| = {abs(sol['R']):.3f}, |T| = {abs(sol['T']):.3f}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

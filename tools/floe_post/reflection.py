@@ -1,58 +1,24 @@
-#!/usr/bin/python3
 """The incident and reflected regular wave at two probes of a run (the two-probe method of
 Goda & Suzuki 1976), period by period.
 
-  /usr/bin/python3 tools/wave_reflection.py RUN_DIR [--probes I,J] [--from T] [--to T]
-
 The wave at the probes is A_I cos(omega t - k x) + A_R cos(omega t + k x) at the wavemaker's
-frequency, k from the linear dispersion relation omega^2 = g k tanh(k D). Over each whole period
-from --from (default: when the full-height wave reaches the farther probe at the linear group
-velocity, after the ramp) the fundamental's complex amplitude at each probe gives A_I and A_R.
-The table shows the incident height 2 |A_I| against the case's height H, and the reflection
-coefficient K_R = |A_R| / |A_I|. In a tank whose piston reflects, what the floe reflects comes
-back as a second incident wave: the incident height drifts from H once that has happened.
-Times in sqrt(D/g). Run with Debian's /usr/bin/python3 (numpy, yaml).
+frequency, k from the linear dispersion relation (floe_post.waves). Over each whole period from
+a start (default: when the full-height wave reaches the farther probe at the linear group
+velocity, after the ramp) the fundamental's complex amplitude at each probe gives A_I and A_R:
+the incident height 2 |A_I| against the case's height H, and the reflection coefficient
+K_R = |A_R| / |A_I|. In a tank whose piston reflects, what the floe reflects comes back as a
+second incident wave: the incident height drifts from H once that has happened.
 """
-import argparse
 import math
 import sys
 
 import numpy as np
 
-import run_folder
+from floe_post import run_folder
+from floe_post.waves import group_velocity, harmonic, wavenumber
 
 TOOL = "wave_reflection"
-SAMPLES_PER_PERIOD = 256
 MIN_SIN = 0.2  # |sin(k dl)| below this the two equations are nearly one (dl near a half wavelength)
-
-
-def wave_number(omega, depth, gravity):
-    """k with omega^2 = g k tanh(k D) (Newton, from the deep-water guess)."""
-    k = max(omega * omega / gravity, omega / math.sqrt(gravity * depth))
-    for _ in range(100):
-        t = math.tanh(k * depth)
-        f = gravity * k * t - omega * omega
-        df = gravity * (t + k * depth * (1.0 - t * t))
-        step = f / df
-        k -= step
-        if abs(step) < 1e-14 * k:
-            break
-    return k
-
-
-def group_velocity(omega, depth, gravity):
-    k = wave_number(omega, depth, gravity)
-    kd2 = 2.0 * k * depth
-    return 0.5 * (omega / k) * (1.0 + (kd2 / math.sinh(kd2) if kd2 < 700.0 else 0.0))
-
-
-def fundamental(t, eta, t0, period, harmonic=1, periods=1):
-    """Complex amplitude B of eta's n-th harmonic over [t0, t0 + periods * period],
-    eta ~ Re(B exp(i n omega t))."""
-    n = SAMPLES_PER_PERIOD * periods
-    ts = t0 + period * periods * np.arange(n) / n
-    e = np.interp(ts, t, eta)
-    return 2.0 / n * np.sum(e * np.exp(-2j * np.pi * harmonic * ts / period))
 
 
 def separate(b1, b2, x1, x2, k):
@@ -81,7 +47,7 @@ def read_wave(run, probes):
                run_folder.length_m(xs[j], depth, f"fluid.probes[{j}]", TOOL)),
          "columns": (f"fluid_eta_{i}_m", f"fluid_eta_{j}_m")}
     omega = 2.0 * math.pi / w["period"]
-    w["k"] = wave_number(omega, depth, gravity)
+    w["k"] = wavenumber(omega, depth, gravity)
     w["cg"] = group_velocity(omega, depth, gravity)
     return w
 
@@ -108,44 +74,7 @@ def periods(run, probes=(0, 1), t_from=None, t_to=None):
     rows = []
     t0 = start
     while t0 + T <= stop + 1e-12 * T:
-        a_inc, a_ref = separate(fundamental(t, e1, t0, T), fundamental(t, e2, t0, T), x1, x2, w["k"])
+        a_inc, a_ref = separate(harmonic(t, e1, t0, T), harmonic(t, e2, t0, T), x1, x2, w["k"])
         rows.append((t0, 2.0 * abs(a_inc), abs(a_ref) / abs(a_inc) if abs(a_inc) > 0 else float("nan")))
         t0 += T
     return w, start, stop, rows
-
-
-def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("run")
-    p.add_argument("--probes", default="0,1", help="the two probes' indices in fluid.probes")
-    p.add_argument("--from", dest="t_from", type=float, default=None, help="window start, sqrt(D/g)")
-    p.add_argument("--to", dest="t_to", type=float, default=None, help="window end, sqrt(D/g)")
-    a = p.parse_args()
-    try:
-        probes = tuple(int(v) for v in a.probes.split(","))
-        if len(probes) != 2:
-            raise ValueError
-    except ValueError:
-        sys.exit(f"{TOOL}: --probes {a.probes!r}: expected two indices, e.g. 0,1")
-    w, start, stop, rows = periods(a.run, probes, a.t_from, a.t_to)
-    unit = math.sqrt(w["depth"] / w["gravity"])
-    D = w["depth"]
-    lam = 2 * math.pi / w["k"]
-    print(f"{a.run}: regular wave H = {w['height'] / D:.4g} D, T = {w['period'] / unit:.4g} sqrt(D/g), "
-          f"wavelength {lam / D:.4g} D; probes at {w['x'][0] / D:.4g} D and {w['x'][1] / D:.4g} D "
-          f"({abs(w['x'][1] - w['x'][0]) / lam:.3g} wavelengths apart)")
-    if not rows:
-        sys.exit(f"{TOOL}: the window t = {start / unit:.2f} to {stop / unit:.2f} sqrt(D/g) holds no whole period "
-                 f"({w['period'] / unit:.3g}); the run has not reached it (give --from/--to)")
-    print(" period from t   incident H / H   K_R")
-    for t0, h_inc, kr in rows:
-        print(f"{t0 / unit:14.2f} {h_inc / w['height']:16.3f} {kr:6.3f}")
-    h = np.array([r[1] for r in rows])
-    kr = np.array([r[2] for r in rows])
-    print(f"mean over {len(rows)} period(s) from t = {start / unit:.2f}: incident H / H = "
-          f"{h.mean() / w['height']:.3f}, K_R = {kr.mean():.3f}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,7 +1,8 @@
-"""A run's output folder for the Python tools: its case.yaml and the case's quantities (lengths
-written as 'N D' or metres, times as 'N sqrt(D/g)', 'N s' or seconds, D and g from the case's
-units: section), and columns of its timeseries.csv. Errors are SystemExit messages that name the
-tool, the file, the key or column and what was expected."""
+"""A run's output folder and a case file: its case.yaml and the case's quantities (lengths
+written as 'N D' or metres, times as 'N sqrt(D/g)', 'N s' or seconds, stresses as 'N MPa', D and
+g from the case's units: section), and columns of its timeseries.csv. Errors are SystemExit
+messages that name the tool, the file, the key or column and what was expected."""
+import math
 import os
 import sys
 
@@ -93,3 +94,69 @@ def time_s(value, depth, gravity, key, tool):
         return float(value)
     except (TypeError, ValueError):
         sys.exit(f"{tool}: {key} = {value!r}: expected a time, 'N sqrt(D/g)', 'N s' or seconds")
+
+
+def stress_pa(value, key, tool):
+    """'138.65 MPa', '29.5 kPa', '12 Pa' or a bare number of pascals."""
+    scale = {"MPa": 1e6, "kPa": 1e3, "Pa": 1.0}
+    try:
+        if isinstance(value, str):
+            number, _, unit = value.strip().partition(" ")
+            return float(number) * scale[unit.strip() or "Pa"]
+        return float(value)
+    except (KeyError, ValueError):
+        sys.exit(f"{tool}: {key} = {value!r}: expected a stress, 'N MPa', 'N kPa' or pascals")
+
+
+class CaseReader:
+    """Reads a case file's values in SI units for a wavemaker of type `kind`; every failure exits
+    naming the key that is missing, unreadable or out of range."""
+
+    def __init__(self, path, tool, kind):
+        self.path, self.tool, self.kind = path, tool, kind
+        self.doc = load_case_file(path, tool)
+        self.D, self.g = depth_and_gravity(self.doc, tool, path)
+        found = self.get("fluid.wavemaker.type")
+        if found != kind:
+            sys.exit(f"{tool}: {path}: fluid.wavemaker.type is {found!r}; expected {kind}")
+
+    def get(self, dotted):
+        node = self.doc
+        for part in dotted.split("."):
+            if not isinstance(node, dict) or node.get(part) is None:
+                sys.exit(f"{self.tool}: {self.path} lacks {dotted}; expected a {self.kind}-wave case")
+            node = node[part]
+        return node
+
+    def number(self, dotted, low=0.0, high=math.inf):
+        try:
+            v = float(self.get(dotted))
+        except (TypeError, ValueError):
+            sys.exit(f"{self.tool}: {self.path}: {dotted} = {self.get(dotted)!r}: expected a number")
+        if not (low < v < high):
+            sys.exit(f"{self.tool}: {self.path}: {dotted} = {v:g}: expected a value in ({low:g}, {high:g})")
+        return v
+
+    def positive(self, key, v):
+        if not v > 0:
+            sys.exit(f"{self.tool}: {self.path}: {key} = {self.get(key)!r}: expected a positive value")
+        return v
+
+    def length(self, key):
+        return self.positive(key, length_m(self.get(key), self.D, key, self.tool))
+
+    def time(self, key):
+        return self.positive(key, time_s(self.get(key), self.D, self.g, key, self.tool))
+
+    def stress(self, key):
+        return self.positive(key, stress_pa(self.get(key), key, self.tool))
+
+    def floe(self):
+        """The floe, its material and the water depth."""
+        name = (self.doc.get("run") or {}).get("name") or os.path.splitext(os.path.basename(self.path))[0]
+        return {"name": str(name), "D": self.D, "g": self.g, "L": self.length("ice.floe.length"),
+                "th": self.length("ice.floe.thickness"), "h": self.length("fluid.water.depth"),
+                "E": self.stress("ice.material.youngs_modulus"),
+                "sigma_f": self.stress("ice.material.flexural_strength"),
+                "nu": self.number("ice.material.poisson_ratio", 0.0, 0.5),
+                "rho_i": self.number("ice.material.density")}

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Plots of a floecoupler output folder, written into DIR/plots/.
 
   /usr/bin/python3 tools/plot_run.py OUT_DIR [--snapshots K]
@@ -232,12 +231,12 @@ def plot_series(out, name, ts, columns, ylabel, title, filename, labels=None, co
     return path
 
 
-def main():
+def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("out", help="output folder of a floecoupler run")
     p.add_argument("--snapshots", type=int, default=4,
                    help="snapshot plots spread over the run (4), besides those after the breakup's first events")
-    a = p.parse_args()
+    a = p.parse_args(argv)
     if not os.path.isdir(a.out):
         print(f"plot_run: {a.out}: not a folder; expected the --out folder of a run", file=sys.stderr)
         return 2

@@ -21,6 +21,7 @@ Exit codes: 0 after Shutdown, 2 bad command line or case, 3 refused or coordinat
 """
 
 import argparse
+import importlib.util
 import json
 import math
 import os
@@ -37,13 +38,17 @@ def log(message):
 
 
 def import_proto(proto_dir):
+    """The generated floe/v1/floe_pb2.py from the first of --proto-dir, $FLOE_PYTHON_PROTO and this
+    script's folder that holds it, loaded from its file (floe.proto imports no other file)."""
     candidates = [proto_dir, os.environ.get("FLOE_PYTHON_PROTO"), os.path.dirname(os.path.abspath(__file__))]
-    for c in candidates:
-        if c and os.path.exists(os.path.join(c, "floe", "v1", "floe_pb2.py")):
-            sys.path.insert(0, c)
-            break
+    paths = [os.path.join(c, "floe", "v1", "floe_pb2.py") for c in candidates if c]
+    path = next((p for p in paths if os.path.exists(p)), None)
     try:
-        from floe.v1 import floe_pb2  # noqa: E402
+        if path is None:
+            raise ImportError("no floe/v1/floe_pb2.py in " + ", ".join(paths))
+        spec = importlib.util.spec_from_file_location("floe.v1.floe_pb2", path)
+        floe_pb2 = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(floe_pb2)
     except ImportError as e:
         log("cannot import floe.v1.floe_pb2 (%s); build the target python_ice_service and pass "
             "--proto-dir build/release/python or set FLOE_PYTHON_PROTO" % e)

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """How closely does a shorter tank make a focused case's group at its floe? A linear estimate.
 
 A focused case's piston makes N components phased to focus at (x_f, t_f), t from the paddle's
@@ -7,7 +6,7 @@ function of x - x_f and t - t_f alone, so a tank with the floe, and the focus, n
 makes the same linear group at the floe, but for two things this tool puts numbers on:
 - the paddle's cosine ramp: a component reaches x only r(t - x / c_g) of its height, so a focus
   too soon after the ramp lacks the slow, short components that had to leave the paddle first;
-- the floe's reflection (tools/hydroelastic_floe.py, per component), which the piston, a wall,
+- the floe's reflection (floe_post.plate, per component), which the piston, a wall,
   sends back at the floe after a round trip of 2 e, e the floe's distance from the paddle
   (once: the second pass, R^2, is left out).
 Each geometry's open-water field over the floe, tau = t - t_f from --from to --to, is held to
@@ -17,7 +16,7 @@ sponge, which reflects a little of what passes the floe, and the piston's spurio
 second-order waves, which travel slower than the group and so reach a floe near the paddle
 sooner (a second-order effect of the group's steepness).
 
-    tools/focused_tank_geometry.py cases/paper/focused_a010.yaml \\
+    tools/research.py focused_tank_geometry cases/paper/focused_a010.yaml \\
         --geometry "left_edge=4 x_focus=5.875 t_focus=33 ramp_periods=1" [--geometry ...] [--from -9 --to 2]
 
 Lengths in D, times in sqrt(D/g), t_focus from the paddle's start as in the case file.
@@ -25,15 +24,15 @@ Lengths in D, times in sqrt(D/g), t_focus from the paddle's start as in the case
 import argparse
 import copy
 import math
-import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import focused_group_envelope as fge  # noqa: E402
-import hydroelastic_floe  # noqa: E402
-import linear_floe_response as lfr  # noqa: E402
+from floe_post import floe_response as lfr
+from floe_post import focused as fge
+from floe_post import plate
+from floe_post.run_folder import CaseReader
+from floe_post.waves import group_velocity
 
 TOOL = "focused_tank_geometry"
 KEYS = ("left_edge", "x_focus", "t_focus", "ramp_periods")
@@ -44,7 +43,7 @@ def case_from_yaml(path):
     """The floe, the group and the case file's own geometry (SI units; the ramp in periods of the
     band's centre, as make_wavemaker reads it)."""
     case = fge.case_from_yaml(path)
-    r = hydroelastic_floe.CaseReader(path, TOOL, "focused")
+    r = CaseReader(path, TOOL, "focused")
     w = "fluid.wavemaker."
     given = (r.get("fluid.wavemaker") or {}).get("ramp_periods") is not None
     ramp = r.number(w + "ramp_periods", -1e-12) if given else DEFAULT_RAMP_PERIODS
@@ -88,9 +87,9 @@ class Group:
     def __init__(self, case, modes=20):
         omega = 2.0 * np.pi * fge.frequencies(case)
         self.spec = lfr.Spectrum(omega, np.full(len(omega), case["A_f"] / case["components"]), case["h"], case["g"])
-        k, h = self.spec.k, case["h"]
-        self.cg = 0.5 * omega / k * (1.0 + 2.0 * k * h / np.sinh(2.0 * k * h))
-        self.R = np.array([hydroelastic_floe.solve(case["L"], h, case["th"], case["E"], case["nu"],
+        h = case["h"]
+        self.cg = np.array([group_velocity(w, h, case["g"]) for w in omega])
+        self.R = np.array([plate.solve(case["L"], h, case["th"], case["E"], case["nu"],
                                                    case["rho_i"], w, modes)["R"] for w in omega])
         self.ramp_time = 2.0 / (case["f_min"] + case["f_max"])  # periods of the band's centre
 

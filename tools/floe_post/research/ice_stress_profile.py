@@ -1,7 +1,6 @@
-#!/usr/bin/python3
 """Where along the floe the ice bends most, snapshot by snapshot, from a run's ice snapshots.
 
-  /usr/bin/python3 tools/ice_stress_profile.py RUN_DIR [--from T] [--to T] [--bin 0.25]
+  tools/research.py ice_stress_profile RUN_DIR [--from T] [--to T] [--bin 0.25]
 
 Per snapshot: time, the largest |sxx| (kPa), where it is (distance from the floe's up-wave edge
 in units of D, the top or bottom half of the floe), the largest accumulated plastic strain, and
@@ -17,13 +16,13 @@ import numpy as np
 import yaml
 
 
-def main():
+def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("run")
     p.add_argument("--from", dest="t0", type=float, default=-np.inf)
     p.add_argument("--to", dest="t1", type=float, default=np.inf)
     p.add_argument("--bin", type=float, default=0.25, help="profile bin in units of D")
-    a = p.parse_args()
+    a = p.parse_args(argv)
     try:
         with open(os.path.join(a.run, "case.yaml")) as f:
             depth = float(yaml.safe_load(f)["units"]["D"])

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Where the second harmonic of a piston's regular wave puts a floe's largest bending stress:
 the wave, its bound (Stokes) harmonic and the piston's free harmonic, for every phase of their
 beat.
@@ -11,20 +10,19 @@ fibre stress along the floe. Each component bends the floe on its own, and the f
 are summed in time; the largest tension over a period is taken at each x, for the top fibre
 (hogging) and the bottom (sagging).
 - The wave and the free harmonic are free waves: by default the floe answers them as linear
-  hydroelastic theory says (tools/hydroelastic_floe.py: a free plate that reflects and
+  hydroelastic theory says (floe_post.plate: a free plate that reflects and
   radiates; at 2 omega case B's floe is about one free wavelength long and reflects 61%).
 - The bound harmonic is no free wave, so that theory has no answer for it. It loads a free
   Euler-Bernoulli beam (plane strain, E' = E / (1 - nu^2), the floe's inertia, the hydrostatic
   spring) with rho g times its elevation, without diffraction: `floecoupler check`'s free beam.
   --model beam puts all three on that beam.
 
-    tools/second_harmonic_envelope.py cases/paper/case_b.yaml [--free-ratio 0.035] [--phases 24]
-                                      [--edges 8,9.3,29] [--model hydroelastic|beam] [--json]
+    tools/research.py second_harmonic_envelope cases/paper/case_b.yaml [--free-ratio 0.035]
+        [--phases 24] [--edges 8,9.3,29] [--model hydroelastic|beam] [--json]
 
 --free-ratio is the free harmonic's amplitude over the wave's, a_2f / a. First-order piston
-theory leaves it of the order of the bound harmonic's; the case B probes of session 13
-(docs/notes/validation-notebook.md) put it near 0.035 (a_2 / a between 0.03 and 0.11 about the bound
-0.071). The beat phase is the free harmonic's phase against the bound one at the floe's
+theory leaves it of the order of the bound harmonic's; case B's probes in the SPH tank put it
+near 0.035 (a_2 / a between 0.03 and 0.11 about the bound 0.071). The beat phase is the free harmonic's phase against the bound one at the floe's
 up-wave edge; it turns once per beat length of distance from the paddle. --edges gives rows for
 floes whose up-wave edge is that far from the paddle (in D), with the free harmonic opposite
 to the bound one at the paddle, as first-order generation leaves it (an assumption: the
@@ -33,27 +31,15 @@ probes give its size, not its phase).
 import argparse
 import json
 import math
-import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import hydroelastic_floe  # noqa: E402
+from floe_post import plate
+from floe_post.waves import stokes_bound_ratio, wavenumber
 
 RHO_W = 1000.0
 NEAR_PEAK = 0.01  # the band of x within 1% of the largest tension: how flat the top is
-
-
-def wavenumber(omega, h, g):
-    """The travelling root of omega^2 = g k tanh(k h) (hydroelastic_floe's open-water root)."""
-    return float(hydroelastic_floe.open_water_roots(omega**2 / g, h, 0)[0].real)
-
-
-def stokes_bound_ratio(k, a, h):
-    """a_2 / a of the Stokes second-order bound harmonic (Dean & Dalrymple, Eq. 11.27)."""
-    s = math.tanh(k * h)
-    return k * a * (3.0 - s * s) / (4.0 * s**3)
 
 
 def free_beam_curvature(L, EI, m, kappa, omega, x, g):
@@ -81,7 +67,7 @@ def free_beam_curvature(L, EI, m, kappa, omega, x, g):
 def plate_curvature(case, omega, x):
     """Complex curvature amplitude per metre of incident elevation (e^{i k x - i omega t}) of the
     floe as a linear hydroelastic plate, for a free wave at omega."""
-    sol = hydroelastic_floe.solve(case["L"], case["h"], case["th"], case["E"], case["nu"],
+    sol = plate.solve(case["L"], case["h"], case["th"], case["E"], case["nu"],
                                   case["rho_i"], omega, g=case["g"])
     return sol["deflection"](x, 2) / 1j  # solve's deflection is i times the elevation's phase
 
@@ -170,7 +156,7 @@ def main(argv=None):
         edges = [float(v) for v in args.edges.split(",") if v.strip()]
     except ValueError:
         sys.exit(f"{tool}: --edges {args.edges!r}: expected distances in D separated by commas, e.g. 8,9.3,29")
-    case = hydroelastic_floe.case_from_yaml(args.case)
+    case = plate.case_from_yaml(args.case)
     D = case["D"]
     wave = components(case)
     try:

@@ -1,10 +1,9 @@
-#!/usr/bin/python3
 """How much free second harmonic a run's piston sent out: the regular wave's 2-omega elevation
 at three or more probes, split into the Stokes bound harmonic (wavenumber 2 k) and the free one
 (k_2, the dispersion relation's root at 2 omega).
 
-  /usr/bin/python3 tools/second_harmonic_split.py RUN_DIR [--from T] [--to T] [--json]
-                                                  [--calibrate OTHER_RUN_DIR]
+  tools/research.py second_harmonic_split RUN_DIR [--from T] [--to T] [--json]
+                                         [--calibrate OTHER_RUN_DIR]
 
 A piston driven by first-order theory sends out a free harmonic beside the bound one; the two
 beat along the tank over 2 pi / (k_2 - 2 k). With Madsen's second-order control
@@ -31,9 +30,8 @@ import sys
 
 import numpy as np
 
-import run_folder
-from second_harmonic_envelope import stokes_bound_ratio
-from wave_reflection import fundamental, group_velocity, wave_number
+from floe_post import run_folder
+from floe_post.waves import group_velocity, harmonic, stokes_bound_ratio, wavenumber
 
 TOOL = "second_harmonic_split"
 MIN_PROBES = 3
@@ -62,7 +60,7 @@ def read_case(run):
          "x": np.array([run_folder.length_m(v, depth, f"fluid.probes[{i}]", TOOL) for i, v in enumerate(xs)]),
          "columns": [f"fluid_eta_{i}_m" for i in range(len(xs))]}
     omega = 2.0 * math.pi / w["period"]
-    w["k"] = wave_number(omega, depth, gravity)
+    w["k"] = wavenumber(omega, depth, gravity)
     # The 2-omega stroke as a complex number X_2 exp(i phi) of X_2 sin(2 omega t + phi).
     w["madsen"] = w["second_order"] and "second_order_stroke" not in wm
     if not w["second_order"]:
@@ -71,7 +69,7 @@ def read_case(run):
         x2 = (run_folder.length_m(wm["second_order_stroke"], depth, "fluid.wavemaker.second_order_stroke", TOOL)
               if "second_order_stroke" in wm else madsen_stroke(w["height"], w["k"] * depth, depth))
         w["stroke2"] = cmath.rect(x2, math.radians(float(wm.get("second_order_phase_deg", 0.0))))
-    w["k2"] = wave_number(2.0 * omega, depth, gravity)
+    w["k2"] = wavenumber(2.0 * omega, depth, gravity)
     w["cg2"] = group_velocity(2.0 * omega, depth, gravity)
     return w
 
@@ -91,8 +89,8 @@ def least_squares(b, x, wavenumbers, what):
 def split(t, etas, w, t0, periods):
     """The fits over `periods` whole wave periods from t0 (s): a dict of SI amplitudes."""
     T = w["period"]
-    b1 = np.array([fundamental(t, e, t0, T, 1, periods) for e in etas])
-    b2 = np.array([fundamental(t, e, t0, T, 2, periods) for e in etas])
+    b1 = np.array([harmonic(t, e, t0, T, 1, periods) for e in etas])
+    b2 = np.array([harmonic(t, e, t0, T, 2, periods) for e in etas])
     (a_inc, a_ref), res1 = least_squares(b1, w["x"], [w["k"], -w["k"]], "incident and reflected waves")
     (a_b, a_f), res2 = least_squares(b2, w["x"], [2.0 * w["k"], w["k2"]], "bound and free harmonics")
     a = abs(a_inc)

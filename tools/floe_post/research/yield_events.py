@@ -1,7 +1,6 @@
-#!/usr/bin/python3
 """What the interface looked like when the floe yielded, from a run's per-step time series.
 
-  /usr/bin/python3 tools/yield_events.py RUN_DIR [--window 0.2] [--jump 0.05] [--from T]
+  tools/research.py yield_events RUN_DIR [--window 0.2] [--jump 0.05] [--from T]
 
 For the first plastic strain, the first step past 0.1 (the paper's breakup indicator) and every
 later rise of the largest accumulated plastic strain by more than --jump within --window (the
@@ -17,7 +16,7 @@ yield, where it was (along the floe from its up-wave edge as it lay at t = 0) an
 Times in sqrt(D/g), lengths in D; D from the run's case.yaml. Needs the per-step columns
 fluid_ice_gap_min_over_dx, fluid_near_ice_fluid_pressure_max_Pa, fluid_dummy_pressure_max_Pa,
 ice_max_principal_stress_Pa and ice_max_principal_stress_x_m (runs from before they were added
-lack them). Where the run also wrote fluid_near_ice_fluid_pressure_max_x_m (session 14 on), the
+lack them). Where the run also wrote fluid_near_ice_fluid_pressure_max_x_m, the
 largest near-ice pressure is placed: x / D in the tank, of the ice particle whose support held it
 (a droplet on the floe's top shows as a spike at one end, docs/coupling.md).
 Run with Debian's /usr/bin/python3 (numpy, yaml).
@@ -27,7 +26,7 @@ import sys
 
 import numpy as np
 
-import run_folder
+from floe_post import run_folder
 
 NEEDED = ["t_s", "max_plastic_strain", "force_x_N", "force_y_N", "fluid_ice_gap_min_over_dx", "fluid_near_ice_fluid_pressure_max_Pa",
           "fluid_dummy_pressure_max_Pa", "ice_max_principal_stress_Pa", "ice_max_principal_stress_x_m"]
@@ -111,13 +110,13 @@ def events(s, window, jump):
     return out
 
 
-def main():
+def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("run")
     p.add_argument("--window", type=float, default=0.2, help="sqrt(D/g) looked at before each event")
     p.add_argument("--jump", type=float, default=0.05, help="rise of the largest plastic strain that counts")
     p.add_argument("--from", dest="t0", type=float, default=None, help="baseline start, sqrt(D/g)")
-    a = p.parse_args()
+    a = p.parse_args(argv)
     depth, gravity, edge, start_s = read_case(a.run)
     s = read_series(a.run)
     unit = (depth / gravity) ** 0.5
@@ -125,7 +124,7 @@ def main():
     t0 = a.t0 if a.t0 is not None else start_s / unit
     t = s["t"]
     # The coupling's flexural instability shows first as a fast oscillation of the fluid force
-    # on the floe (docs/notes/validation-notebook.md); slower than FAST_SPAN it is the wave's own load.
+    # on the floe; slower than FAST_SPAN it is the wave's own load.
     s["fast_force"] = np.hypot(high_pass(s["force_x_N"], t, FAST_SPAN), high_pass(s["force_y_N"], t, FAST_SPAN))
     print(f"{a.run}: {len(t)} macro steps to t = {t[-1]:.2f} sqrt(D/g); floe edge at {edge / depth:.3g} D")
     found = events(s, a.window, a.jump)
