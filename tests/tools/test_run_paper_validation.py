@@ -126,7 +126,7 @@ class RunPaperValidation(unittest.TestCase):
             f.write(f"ice:\n  floe:\n    length: 2.0 D\n    left_edge: {left_edge}       # chosen\n")
 
     def test_a_folder_whose_floe_the_profile_has_moved_is_refused_before_anything_runs(self):
-        self.started("focused_a0075", left_edge="8 D")  # the 21 D tank of sessions 16-18
+        self.started("focused_a0075", left_edge="8 D")  # the earlier 21 D tank
         r = self.run_runner("case_a", "focused_a0075")
         self.assertEqual(r.returncode, 2)
         self.assertIn("focused_a0075 has its floe at 8 D; the reduced profile puts it at 4 D now", r.stderr)

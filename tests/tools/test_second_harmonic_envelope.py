@@ -31,7 +31,7 @@ class SecondHarmonicEnvelope(unittest.TestCase):
             self.assertAlmostEqual(G * k * math.tanh(k * h) / omega**2, 1.0, places=12)
         # Deep water: a_2 = k a^2 / 2.
         self.assertAlmostEqual(waves.stokes_bound_ratio(2.0, 0.01, 50.0), 2.0 * 0.01 / 2.0, places=12)
-        # Case B: the a_2 / a = 0.071 and the 6.56 D beat of docs/notes/validation-notebook.md (session 13).
+        # Case B: its bound a_2 / a = 0.071 and its 6.56 D beat.
         wave = she.components(self.case_b)
         self.assertAlmostEqual(wave["bound_ratio"], 0.0712, places=4)
         self.assertAlmostEqual(wave["beat_length"] / self.case_b["D"], 6.56, places=2)

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """tools/validation_report.py on a synthetic runs folder: the errors against the experiment and
 the paper, the first-yield position from the ice snapshots, legs summed, runs in progress and
-missing runs named as such, and the archive of digests that lets runs of different sessions
+missing runs named as such, and the archive of digests that lets runs made at different times
 stand in one report. Run with PYTHONPATH=tools and Debian's /usr/bin/python3 (h5py, yaml)."""
 import json
 import os
@@ -311,8 +311,9 @@ class ValidationReport(SyntheticRuns):
         self.assertEqual(self.row("0.05")[1:], ["", "missing", "", "", "", "", "not run"])
 
     def test_focused_piece_lengths_add_up_to_the_floe_in_a_digest_written_before_they_did(self):
-        # Session 21's digest of focused_a0075: its pieces' spans overlap at slanted cracks (3.76 D
-        # for a 3.75 D floe). From the boundaries, 0.39 and 0.785 m, and the floe's 1.5 m instead.
+        # A digest of focused_a0075 from before floe_length_m: its pieces' spans overlap at slanted
+        # cracks (3.76 D for a 3.75 D floe). From the boundaries, 0.39 and 0.785 m, and the floe's
+        # 1.5 m instead.
         def run(name, summary):
             os.makedirs(os.path.join(self.runs, name))
             with open(os.path.join(self.runs, name, "summary.json"), "w") as out:

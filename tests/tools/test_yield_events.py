@@ -79,7 +79,7 @@ class YieldEvents(unittest.TestCase):
         self.assertIn("20.0 kPa at 1.60 D from the edge, t = 4.000", peak)  # along the floe, not x
 
     def test_the_pressure_peak_is_placed_where_the_run_wrote_its_x(self):
-        # Runs from session 14 on also write the x of the largest near-ice pressure.
+        # Newer runs also write the x of the largest near-ice pressure.
         path = os.path.join(self.run_dir, "timeseries.csv")
         with open(path) as f:
             lines = f.read().splitlines()

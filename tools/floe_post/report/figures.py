@@ -66,10 +66,11 @@ def fracture_lengths(best, envelopes):
         ax.grid(axis="y", alpha=0.3)
     handles, texts = axes[0].get_legend_handles_labels()
     fig.legend(handles, texts, loc="upper center", ncol=4, fontsize=8, bbox_to_anchor=(0.5, 1.08))
-    return fig, ("Fracture length of cases A and B (Section 5.1.2, Table 2): each run of the table below, from the "
-            "floe's up-wave edge to its first piece boundary or, while the pieces have not parted, to its breaking "
-            "point (the largest plastic strain once past 0.1), against the experiment with its 5% band, the paper's "
-            "value for that run (red) and where the linear plate's surface stress peaks (blue).")
+    return fig, ("Fracture length of cases A and B (Section 5.1.2, Table 2): each run of the table below, from "
+                 "the floe's up-wave edge to its first piece boundary or, while the pieces have not parted, to "
+                 "its breaking point (the largest plastic strain once past 0.1), against the experiment with "
+                 "its 5% band, the paper's value for that run (red) and where the linear plate's surface "
+                 "stress peaks (blue).")
 
 
 def solitary_first_piece(best, estimates):
@@ -99,9 +100,10 @@ def solitary_first_piece(best, estimates):
     ax.set_title("Fig. 19: first piece from the up-wave edge")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    return fig, ("Fig. 19: the length of the first piece from the floe's up-wave edge against the solitary wave's height, "
-            "by the SPH runs and by the linear plate's breaking cascade (each part a free plate of its own after "
-            "its break). The paper's text gives no values for this figure, only that L_f falls as H grows.")
+    return fig, ("Fig. 19: the length of the first piece from the floe's up-wave edge against the solitary "
+                 "wave's height, by the SPH runs and by the linear plate's breaking cascade (each part a free "
+                 "plate of its own after its break). The paper's text gives no values for this figure, only "
+                 "that L_f falls as H grows.")
 
 
 def focused_pieces(best, estimates):
@@ -136,10 +138,10 @@ def focused_pieces(best, estimates):
     ax.set_title("Fig. 22: pieces after the focused group")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    return fig, ("Fig. 22: the pieces across the floe after the focused group has passed, against its amplitude, by the "
-            "SPH runs (parted by the separation test, and cut by cracks through the thickness) and by the linear "
-            "plate's breaking cascades. The paper's text gives no counts, only that they grow with A_f and that "
-            "there is always a crack near the focal point.")
+    return fig, ("Fig. 22: the pieces across the floe after the focused group has passed, against its "
+                 "amplitude, by the SPH runs (parted by the separation test, and cut by cracks through the "
+                 "thickness) and by the linear plate's breaking cascades. The paper's text gives no counts, "
+                 "only that they grow with A_f and that there is always a crack near the focal point.")
 
 
 def read_dam_break_data():
@@ -169,9 +171,10 @@ def dam_break_front(digest):
     ax.set_ylim(0.0, max(front[:, 1].max(), 14.0) * 1.05)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    return fig, ("The dam break's surge front (cases/validation/dam_break.yaml: a column a wide and 2a high released "
-            "at t = 0 against the back wall) against the experiments of Martin & Moyce and Koshizuka & Oka "
-            "(tests/data/dam_break_front.csv) and Ritter's shallow-water front, which bounds it from above.")
+    return fig, ("The dam break's surge front (cases/validation/dam_break.yaml: a column a wide and 2a high "
+                 "released at t = 0 against the back wall) against the experiments of Martin & Moyce and "
+                 "Koshizuka & Oka (tests/data/dam_break_front.csv) and Ritter's shallow-water front, which "
+                 "bounds it from above.")
 
 
 def zero_crossing_period(t, d):
@@ -198,6 +201,6 @@ def plate_tip(digest):
     ax.set_title("Oscillating cantilever plate: the tip against theory")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    return fig, ("The oscillating plate's tip (cases/validation/oscillating_plate.yaml: a cantilever 0.2 m long and "
-            "0.02 m thick started in its first bending mode) against thin-plate theory in plane strain, "
-            "its swing V_f c0 / omega from the initial tip speed V_f c0.")
+    return fig, ("The oscillating plate's tip (cases/validation/oscillating_plate.yaml: a cantilever 0.2 m "
+                 "long and 0.02 m thick started in its first bending mode) against thin-plate theory in plane "
+                 "strain, its swing V_f c0 / omega from the initial tip speed V_f c0.")
