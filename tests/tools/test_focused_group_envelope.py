@@ -5,7 +5,6 @@ cascade breaks first where and when the envelope peaks, and not at all below it;
 bends less; bad case files are named. Run with PYTHONPATH=tools and Debian's /usr/bin/python3 (numpy, yaml)."""
 import os
 import subprocess
-import sys
 import unittest
 
 import numpy as np

@@ -8,7 +8,6 @@ bad input is named. Run with PYTHONPATH=tools and Debian's /usr/bin/python3 (num
 import math
 import os
 import subprocess
-import sys
 import unittest
 
 import numpy as np
