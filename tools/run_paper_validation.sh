@@ -75,7 +75,7 @@ variant_sets() {  # run name -> the variant's --set arguments, one per line; var
   if [[ $1 == *_no_separation ]]; then sets+=(--set ice.separation=false); fi
   # _second_order (case B only): the piston's 2-omega stroke that cancels the free second
   # harmonic, calibrated in cases/validation/second_order_wave.yaml at dx = D/40 (first-order and
-  # Madsen runs, tools/second_harmonic_split.py --calibrate; docs/notes/validation-notebook.md, session 20),
+  # Madsen runs, tools/research.py second_harmonic_split --calibrate; docs/notes/validation-notebook.md, session 20),
   # so that the floe near the paddle sees the paper's Stokes wave without the beat.
   if [[ $1 == *_second_order* ]]; then
     sets+=(--set fluid.wavemaker.second_order=true --set "fluid.wavemaker.second_order_stroke=$case_b_stroke2"

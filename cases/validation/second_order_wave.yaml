@@ -1,6 +1,6 @@
 # Case B's regular wave (Table 1: H = 0.1 D, T = 7.43 sqrt(D/g), k D = 0.96) from a piston with
 # Madsen's (1971) second-order control, in a short tank with case B's fluid settings.
-# Check (tools/second_harmonic_split.py, test fluid_validation.SecondOrderWave): the 2-omega elevation at
+# Check (tools/research.py second_harmonic_split, test fluid_validation.SecondOrderWave): the 2-omega elevation at
 # the probes is the Stokes bound harmonic (2 k) with little free harmonic (k_2 D = 2.88) left,
 # against the first-order piston's (--set fluid.wavemaker.second_order=false).
 # The probes span 4.5 D, 0.68 of the bound and free harmonics' beat length (6.6 D), so the

@@ -339,7 +339,7 @@ TEST(BeamTheory, CheckGivesCaseBsFloeItsFibreStressAndWhereItYields) {
   EXPECT_NE(out.find("beam theory   fibre stress 10.8 kPa = 0.87 sigma_f, 0.4 m (1.00 D) from the up-wave edge"),
             std::string::npos) << out;
   EXPECT_NE(out.find("yields at a fibre stress of 1.03 sigma_f"), std::string::npos) << out;
-  // With its own waves (tools/hydroelastic_floe.py gives the same): 9.44 kPa at the middle, and
+  // With its own waves (tools/research.py hydroelastic_floe gives the same): 9.44 kPa at the middle, and
   // the floe is nearly transparent.
   EXPECT_NE(out.find("plate theory  fibre stress 9.44 kPa = 0.76 sigma_f, 0.4 m (1.00 D) from the up-wave edge"),
             std::string::npos) << out;

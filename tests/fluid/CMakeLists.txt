@@ -81,7 +81,7 @@ endif()
 
 # Second-order wave generation: three coupled-binary runs of cases/validation/second_order_wave.yaml
 # at D/20 (first order, Madsen's stroke, the stroke calibrated from those two), read by
-# tools/second_harmonic_split.py.
+# tools/research.py second_harmonic_split.
 add_test(NAME fluid_validation.SecondOrderWave
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_second_order_wave.py $<TARGET_FILE:floecoupler>)
 set_tests_properties(fluid_validation.SecondOrderWave PROPERTIES LABELS validation TIMEOUT 1800)

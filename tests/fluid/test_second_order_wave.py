@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Second-order wave generation in the SPH tank (cases/validation/second_order_wave.yaml, case B's
-wave at dx = D/20): real `floecoupler run` processes and tools/second_harmonic_split.py.
+wave at dx = D/20): real `floecoupler run` processes and tools/research.py second_harmonic_split.
 
 1. The first-order piston sends out a free second harmonic beside the Stokes bound one.
 2. Madsen's (1971) second-order stroke reduces it, the bound harmonic staying Stokes'.
@@ -19,7 +19,7 @@ import unittest
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
 CASE = os.path.join(ROOT, "cases", "validation", "second_order_wave.yaml")
-TOOL = os.path.join(ROOT, "tools", "second_harmonic_split.py")
+TOOL = os.path.join(ROOT, "tools", "research.py")
 BIN = None
 COARSE = "fluid.dx=0.05 D"
 
@@ -34,7 +34,7 @@ def run(out, *sets):
 
 
 def split(out, *extra):
-    r = subprocess.run([sys.executable, TOOL, out, "--json", *extra], capture_output=True, text=True)
+    r = subprocess.run([sys.executable, TOOL, "second_harmonic_split", out, "--json", *extra], capture_output=True, text=True)
     if r.returncode != 0:
         raise AssertionError(f"second_harmonic_split {out} failed:\n{r.stderr}")
     return json.loads(r.stdout)

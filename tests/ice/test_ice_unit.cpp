@@ -724,7 +724,7 @@ TEST(IceUnit, FloatingBeamLongAndSoftFollowsTheForcedCurvature) {
 // The plate in waves conserves energy, |R|^2 + |T|^2 = 1, and for case A's floe bends most
 // up-wave of its middle, and far less than the free beam says (its own waves carry the rest);
 // case B's floe, a third of a wavelength long, is nearly transparent and bends most at its
-// middle. Values as tools/hydroelastic_floe.py gives them (the same model in Python).
+// middle. Values as tools/research.py hydroelastic_floe gives them (the same model in Python).
 TEST(IceUnit, PlateInWavesConservesEnergyAndBendsCaseAUpWaveOfItsMiddle) {
   const double D = 0.4, g = 9.81;
   struct Case { double E, L, H, T, stress, along_over_D, R; };

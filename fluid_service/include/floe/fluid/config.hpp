@@ -24,7 +24,7 @@ struct WavemakerConfig {
   double ramp_periods = 3.0;  // smooth start over this many periods (regular, focused)
   bool second_order = false;  // regular: Madsen (1971) 2-omega stroke, no free second harmonic
   // regular, second_order: the 2-omega stroke X_2 sin(2 omega t + phase); X_2 a measured one
-  // (tools/second_harmonic_split.py --calibrate), NaN: Madsen's; the phase applies to either
+  // (tools/research.py second_harmonic_split --calibrate), NaN: Madsen's; the phase applies to either
   double second_order_stroke = std::numeric_limits<double>::quiet_NaN();  // m
   double second_order_phase_deg = 0.0;
   // focused group

@@ -3,7 +3,7 @@
 // waves the floe reflects and radiates: a free thin elastic plate (plane strain, draft
 // neglected) on water of finite depth, solved by eigenfunction matching at its two edges (Fox &
 // Squire 1994; Kohout & Meylan 2008). A cross-check for the SPH floe, not part of it; the same
-// model as tools/hydroelastic_floe.py. Unlike wave_bending (incident pressure only), its
+// model as tools/research.py hydroelastic_floe. Unlike wave_bending (incident pressure only), its
 // envelope need not be symmetric, and for a floe long against the wave it is far lower: case A's
 // 1.09 sigma_f against the free beam's 1.82 (docs/notes/validation-notebook.md, session 13).
 #include "floe/ice/floating_beam.hpp"
