@@ -393,6 +393,108 @@ TEST(IceValidation, SurfaceFlexuralStrengthMakesACoarseBeamFailAtSigmaF) {
               as_is.failure_stress / as_is.sigma_f, surface.failure_stress / surface.sigma_f);
 }
 
+// The breaking threshold on a beam the softening was not calibrated on: four-point bending of
+// ice_bending.yaml's beam at d/dx = 10 (loads at the thirds of the span, each half the total, so
+// the middle third carries the constant moment F a / 2 with a = L/3 and no load pad under it). By
+// the beam formula 3 F a / d^2 the bottom row, at (1 - dx/d) of the fibre distance, reaches the
+// fit's plane-strain tensile yield S_t at S_t / (1 - dx/d); plastic strain 0.1 must follow within
+// 8% of that, somewhere in the middle third, as on the three-point beam. Measured: 0.896 sigma_f
+// at x = -0.095 m against S_t / row = 0.860 (+4.2%: the softening on to 0.1, +4.3% and +5.5% on
+// the three-point beams at d/dx = 20 and 10).
+TEST(IceValidation, FourPointBendingBreaksWhereTheConstantMomentReachesTheYield) {
+  const std::string groups =
+      "ice.groups=[{name: left_support, box: [-0.41, 0.0, -0.40, 0.011], vy: 0.0},"
+      " {name: right_support, box: [0.40, 0.0, 0.41, 0.011], vy: 0.0},"
+      " {name: left_load, box: [-0.16, 0.09, -0.11, 0.1], force_rate: [0.0, -0.5e5]},"
+      " {name: right_load, box: [0.11, 0.09, 0.16, 0.1], force_rate: [0.0, -0.5e5]}]";
+  const auto c = test::load_case("ice_bending", {"ice.dx=0.01", "run.t_end=0.08", groups});
+  IceSolver s(c.ice);
+  const double d = c.ice.floe.thickness, a = 0.405 - 0.135;  // support to load point
+  const double total_rate = 1.0e5;                            // N/m/s, both loads
+  auto formula = [&](double t) { return 3.0 * total_rate * t * a / (d * d); };
+  double failure_stress = 0.0, failure_x = 0.0;
+  const double dt = s.dt_bound();
+  while (s.time() < c.t_end && failure_stress == 0.0) {
+    s.substep(dt);
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (std::abs(s.x()[i]) < 0.135 - 2.0 * c.ice.dx && s.plastic_strain()[i] >= 0.1) {
+        failure_stress = formula(s.time());
+        failure_x = s.x()[i];
+        break;
+      }
+  }
+  ASSERT_GT(failure_stress, 0.0) << "no plastic strain 0.1 in the middle third by t_end";
+  const double expected = test::reference_uniaxial_yield(c.ice.material, true) / (1.0 - c.ice.dx / d);
+  const double sigma_f = c.ice.material.flexural_strength;
+  std::printf("[ measure  ] four-point bending at d/dx = 10: plastic strain 0.1 at %.3f sigma_f at x = %.3f m; "
+              "S_t / row = %.3f sigma_f\n",
+              failure_stress / sigma_f, failure_x, expected / sigma_f);
+  EXPECT_NEAR(failure_stress / expected, 1.0, 0.08);
+}
+
+// The elastic model on the three-point beam of ice_bending.yaml (at d/dx = 10), loaded quasi-statically to
+// 1.2 sigma_f of the beam formula (past where the elastoplastic beam fails): no plastic strain and
+// no broken bond, and the mid-span deflection of the middle column within 5% of Timoshenko's
+// simply supported beam in plane strain, F L^3 / (48 E' I) + F L / (4 kappa G A), kappa = 5/6.
+// Measured: +0.36% at 1.215 sigma_f.
+TEST(IceValidation, ElasticBeamDeflectsAsTimoshenkoAndNeverYields) {
+  const auto c = test::load_case("ice_bending", {"ice.model=elastic", "ice.dx=0.01", "run.t_end=0.05"});
+  IceSolver s(c.ice);
+  double load_rate = 0.0, xs[2] = {0.0, 0.0};
+  int ns = 0;
+  for (const Group& g : c.ice.groups) {
+    if (g.name == "load") load_rate = std::abs(g.fy_rate);
+    else if (ns < 2) xs[ns++] = 0.5 * (g.box.x0 + g.box.x1);
+  }
+  ASSERT_EQ(ns, 2);
+  const double span = std::abs(xs[1] - xs[0]), xmid = 0.5 * (xs[0] + xs[1]), d = c.ice.floe.thickness;
+  std::vector<std::uint32_t> middle;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (std::abs(s.x()[i] - xmid) < 0.5 * c.ice.dx + 1e-12) middle.push_back(static_cast<std::uint32_t>(i));
+  ASSERT_FALSE(middle.empty());
+  auto mean_y = [&] {
+    double sum = 0.0;
+    for (auto i : middle) sum += s.y()[i];
+    return sum / static_cast<double>(middle.size());
+  };
+  const double y0 = mean_y(), dt = s.dt_bound();
+  double max_strain = 0.0;
+  while (s.time() < c.t_end) {
+    s.substep(dt);
+    if (s.step_count() % 100 == 0) max_strain = std::max(max_strain, s.max_plastic_strain());
+  }
+  const auto& m = c.ice.material;
+  const double nu = m.poisson_ratio, E_plane = m.youngs_modulus / (1.0 - nu * nu);
+  const double G = m.youngs_modulus / (2.0 * (1.0 + nu)), I = d * d * d / 12.0;
+  const double F = load_rate * s.time();
+  const double timoshenko = F * std::pow(span, 3) / (48.0 * E_plane * I) + F * span / (4.0 * (5.0 / 6.0) * G * d);
+  const double deflection = y0 - mean_y();
+  const double stress = 3.0 * F * span / (2.0 * d * d);
+  std::printf("[ measure  ] elastic beam at %.3f sigma_f: mid-span deflection %.4g m, Timoshenko %.4g m (%+.2f%%), "
+              "max plastic strain %g, broken bonds %zu\n",
+              stress / m.flexural_strength, deflection, timoshenko, 100.0 * (deflection / timoshenko - 1.0), max_strain,
+              s.broken_bond_count());
+  EXPECT_GT(stress, 1.15 * m.flexural_strength) << "the load did not pass the strength";
+  EXPECT_NEAR(deflection / timoshenko, 1.0, 0.05);
+  EXPECT_EQ(std::max(max_strain, s.max_plastic_strain()), 0.0);
+  EXPECT_EQ(s.broken_bond_count(), 0u);
+}
+
+// The paper's updated-Lagrangian form (Eqs. 8, 11, 13 on the current positions, with the
+// artificial stress) on the oscillating plate in the linear regime (V_f = 0.001): its period
+// is 12.8% above thin-plate theory at H/dx = 10 (docs/ice-model.md: the tensile instability,
+// which is why total_lagrangian is the default); the test holds it to that within 3 points, so
+// that the alternative formulation stays what the docs say it is.
+TEST(IceValidation, UpdatedLagrangianPlateSwingsAtItsDocumentedPeriod) {
+  const PlateResult r = run_plate({"ice.formulation=updated_lagrangian", "ice.initial_velocity.amplitude=0.001",
+                                   "run.t_end=0.6"});
+  ASSERT_GE(r.crossings, 4) << "the plate should swing through two periods";
+  std::printf("[ measure  ] updated-Lagrangian plate: T = %.4f s, theory %.4f s (%+.1f%%)\n", r.period, r.theory,
+              100.0 * (r.period / r.theory - 1.0));
+  EXPECT_NEAR(r.period / r.theory, 1.128, 0.03);
+  EXPECT_GT(r.min_distance_over_dx, 0.5) << "particles clumped";
+}
+
 // Candidate reading of A.9's "k = 0.1" as 0.1 MPa per unit plastic strain: for case B's floe
 // (c_0 = 9.5 kPa) that is k = 10.5 c_0. On the same beam at d/dx = 10 it makes a plastic hinge:
 // the mid-span reaches the breakup strain 0.1 only at 2.35 sigma_f and no bond breaks by the end
