@@ -384,6 +384,10 @@ std::vector<std::string> Run::make_columns() const {
   std::vector<std::string> c = {"t_s",           "macro_step",  "n", "dt_fluid_s", "dt_ice_s",
                                 "fluid_bound_s", "ice_bound_s", "frozen_force_bound_s"};
   if (case_.run.depth_m > 0) c.insert(c.begin() + 1, "t_nd");
+  if (case_.run.schedule == ScheduleKind::subiterated) {
+    c.push_back("subiteration_passes");
+    c.push_back("subiteration_residual");
+  }
   if (peers_.ice) {
     // pieces: across the floe (BreakupTracker::pieces_across); fragments: every connected part,
     // chips crushed off a corner or a face included.
@@ -406,6 +410,10 @@ void Run::record_row() {
                              peers_.ice ? state_.ice.dt_bound() : 0.0,
                              frozen_force_bound(state_, peers_, case_.run)};
   if (case_.run.depth_m > 0) row.insert(row.begin() + 1, state_.time_s / case_.run.time_unit_s());
+  if (case_.run.schedule == ScheduleKind::subiterated) {
+    row.push_back(static_cast<double>(state_.subiteration_passes));
+    row.push_back(state_.subiteration_residual);
+  }
   if (peers_.ice) {
     row.push_back(static_cast<double>(breakup_.pieces_across()));
     row.push_back(static_cast<double>(state_.ice.broken_bonds()));

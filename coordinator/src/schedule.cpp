@@ -221,6 +221,8 @@ class Subiterated final : public Schedule {
         rr += r[q] * r[q];
         gg += g[q] * g[q];
       }
+      s.subiteration_passes = static_cast<std::uint32_t>(j + 1);
+      s.subiteration_residual = gg > 0.0 ? std::sqrt(rr / gg) : 0.0;
       if (rr <= run.subiteration_tolerance * run.subiteration_tolerance * gg || j + 1 >= run.subiterations) break;
       if (j > 0) {
         double num = 0.0, den = 0.0;

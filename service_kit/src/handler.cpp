@@ -1,10 +1,16 @@
+#include <omp.h>
+
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "floe/config/section.hpp"
 #include "floe/service_kit/service_kit.hpp"
+#include "floe/service_kit/thread_tuner.hpp"
 
 namespace floe::service_kit {
 
@@ -40,10 +46,18 @@ std::uint64_t save_atomically(const SolverAdapter& a, const std::string& path) {
   return std::filesystem::file_size(path);
 }
 
+// FLOE_THREADS=adaptive: a ThreadTuner picks the thread count per step; otherwise OpenMP's own
+// count (the default until bench_threads has measured the tuner in each condition).
+std::shared_ptr<ThreadTuner> thread_tuner() {
+  const char* mode = std::getenv("FLOE_THREADS");
+  if (mode == nullptr || std::strcmp(mode, "adaptive") != 0) return nullptr;
+  return std::make_shared<ThreadTuner>(omp_get_max_threads());
+}
+
 }  // namespace
 
 Handler make_handler(std::shared_ptr<SolverAdapter> adapter, const std::string& role_name) {
-  return [adapter, role_name](const Envelope& req) -> Envelope {
+  return [adapter, role_name, tuner = thread_tuner()](const Envelope& req) -> Envelope {
     const auto t0 = std::chrono::steady_clock::now();
     Envelope reply;
     *reply.mutable_header() = req.header();
@@ -51,7 +65,9 @@ Handler make_handler(std::shared_ptr<SolverAdapter> adapter, const std::string& 
       switch (req.body_case()) {
         case Envelope::kFluidStepRequest:
         case Envelope::kIceStepRequest:
+          if (tuner) omp_set_num_threads(tuner->threads());
           adapter->step(req, reply);
+          if (tuner) tuner->record(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
           break;
         case Envelope::kSnapshotRequest:
           reply.mutable_snapshot_reply()->set_path(

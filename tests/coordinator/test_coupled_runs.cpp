@@ -48,6 +48,28 @@ void expect_same_checkpoints(const fs::path& a, const fs::path& b, int step, con
 
 }  // namespace
 
+// FLOE_THREADS=adaptive changes the services' thread count between steps (its first trial at one
+// thread comes at step 32, then at least every 256 steps): the solvers give the same bits for any
+// count, so the run's states after 100 macro steps equal those of a run at OpenMP's own count.
+TEST(CoupledRun, AdaptiveThreadsGiveTheSameBits) {
+  const fs::path a = scratch("threads_adaptive"), b = scratch("threads_fixed");
+  const char* had = std::getenv("OMP_NUM_THREADS");
+  const std::string saved = had ? had : "";
+  setenv("OMP_NUM_THREADS", "2", 1);  // two counts to choose from, whatever the test's own setting
+  setenv("FLOE_THREADS", "adaptive", 1);
+  const int adaptive = run("run " + kCase + " --out " + a.string() + kSmall + " --stop-after 100", a.string() + ".log");
+  unsetenv("FLOE_THREADS");
+  const int fixed = run("run " + kCase + " --out " + b.string() + kSmall + " --stop-after 100", b.string() + ".log");
+  if (had) setenv("OMP_NUM_THREADS", saved.c_str(), 1);
+  else unsetenv("OMP_NUM_THREADS");
+  ASSERT_EQ(adaptive, 0) << slurp(a.string() + ".log");
+  ASSERT_EQ(fixed, 0) << slurp(b.string() + ".log");
+  expect_same_checkpoints(a, b, 100, " between adaptive and fixed thread counts");
+  EXPECT_EQ(slurp(a / "timeseries.csv"), slurp(b / "timeseries.csv"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 // docs/architecture.md, "Processes": a monolithic in-process run and the multi-process run of
 // the same case give bit-identical results; compared here on the full solver states after 60
 // macro steps.
@@ -305,7 +327,20 @@ std::map<std::string, std::vector<double>> expect_schedule_exact(const std::stri
 
 // The subiterated schedule repeats each macro step from the services' saved state: the
 // multi-process run, the in-process run and a run stopped and resumed still give the same bits.
-TEST(CoupledRun, SubiteratedScheduleIsExactAcrossProcessesAndResume) { expect_schedule_exact("subiterated"); }
+// Every step converges: the force residual of the pass it keeps is within
+// run.subiteration_tolerance (1e-3) and it took more than one pass but fewer than the 10 allowed.
+TEST(CoupledRun, SubiteratedScheduleIsExactAcrossProcessesAndResume) {
+  const auto series = expect_schedule_exact("subiterated");
+  ASSERT_EQ(series.count("subiteration_passes"), 1u);
+  const auto& passes = series.at("subiteration_passes");
+  const auto& residual = series.at("subiteration_residual");
+  ASSERT_FALSE(passes.empty());
+  for (std::size_t k = 0; k < passes.size(); ++k) {
+    EXPECT_GE(passes[k], 2.0) << "row " << k << ": the first pass already met the tolerance";
+    EXPECT_LT(passes[k], 10.0) << "row " << k << ": the pass limit ended the step";
+    EXPECT_LE(residual[k], 1e-3) << "row " << k;
+  }
+}
 
 // Section 5.1.5's ablation re-evaluates the force on the ice after every sub-step (n - 1
 // force-only requests per macro step, whose energies and probes the fluid service reuses): the

@@ -22,6 +22,10 @@ struct CouplingState {
   std::uint32_t n = 0;
   double dt_ice = 0.0;
   double dt_fluid = 0.0;
+  // The subiterated schedule's last step: passes taken and the relative force residual
+  // |G(F) - F| / |G(F)| of the pass it kept.
+  std::uint32_t subiteration_passes = 0;
+  double subiteration_residual = 0.0;
 };
 
 struct Peers {

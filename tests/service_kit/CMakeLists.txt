@@ -1,0 +1,4 @@
+add_executable(test_service_kit test_thread_tuner.cpp)
+target_link_libraries(test_service_kit PRIVATE floe_service_kit GTest::gtest_main)
+floe_target_defaults(test_service_kit)
+gtest_discover_tests(test_service_kit PROPERTIES LABELS unit)
