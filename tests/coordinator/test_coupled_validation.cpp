@@ -273,7 +273,12 @@ TEST(StrandedWater, ADropletOnTheFloeStaysCalm) {
 }
 
 // The README's first command runs cases/default.yaml: the wave must break the floe in bending
-// into two real pieces (no particle crushed off on its own), about 0.44 m from its up-wave edge.
+// into two real pieces (no particle crushed off on its own) where an independent model says it
+// bends most. The linear free plate under the solitary wave written as linear components
+// (`tools/research.py solitary_wave_envelope cases/default.yaml`) puts the intact floe's largest
+// surface tension 2.275 D = 0.455 m from its up-wave edge, and its first break at this case's
+// particle reading 2.225 D = 0.445 m. The wave is strongly nonlinear (H = 0.3 D; the linear
+// components give the crest 15% low at the floe's far end), so the band is 10% about 0.45 m.
 TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
   const fs::path out = fs::temp_directory_path() / ("floe_val_demo_" + std::to_string(getpid()));
   fs::remove_all(out);
@@ -288,8 +293,7 @@ TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
   const auto at = summary.find("\"fracture_length_m\": ");
   ASSERT_NE(at, std::string::npos);
   const double length = std::stod(summary.substr(at + 21));
-  EXPECT_GT(length, 0.35);
-  EXPECT_LT(length, 0.55);
+  EXPECT_NEAR(length, 0.45, 0.045) << "against the linear plate's 0.445-0.455 m";
   // The event was written to fracture_events.csv when it was found: t_s,t_nd,x_m,along_m,...
   std::istringstream events(slurp(out / "fracture_events.csv"));
   std::string header, first;
@@ -309,7 +313,8 @@ TEST(Demo, TheWaveBreaksTheFloeIntoTwoPieces) {
   char comma = 0;
   in >> a >> comma >> b;
   EXPECT_GT(std::min(a, b), 0.3) << "a piece of " << std::min(a, b) << " m";
-  // The pieces share the floe between them, the crack in the middle of its slant (a slanted
+  // Consistency of the outputs (not physics): the event file repeats the summary's length, and
+  // the pieces share the floe between them, the crack in the middle of its slant (a slanted
   // crack's overlap once counted twice).
   EXPECT_NEAR(a + b, 1.0, 1e-9);
   const auto floe_length = summary.find("\"floe_length_m\": ");
