@@ -334,8 +334,10 @@ TEST(CoupledRun, SubiteratedScheduleIsExactAcrossProcessesAndResume) {
   ASSERT_EQ(series.count("subiteration_passes"), 1u);
   const auto& passes = series.at("subiteration_passes");
   const auto& residual = series.at("subiteration_residual");
-  ASSERT_FALSE(passes.empty());
+  const auto& step = series.at("macro_step");
+  ASSERT_GT(passes.size(), 1u);
   for (std::size_t k = 0; k < passes.size(); ++k) {
+    if (step[k] == 0.0) continue;  // the initial state: no step taken yet
     EXPECT_GE(passes[k], 2.0) << "row " << k << ": the first pass already met the tolerance";
     EXPECT_LT(passes[k], 10.0) << "row " << k << ": the pass limit ended the step";
     EXPECT_LE(residual[k], 1e-3) << "row " << k;
