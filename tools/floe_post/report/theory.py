@@ -18,21 +18,21 @@ def regular_envelopes(cases_dir):
     return out
 
 
-def focused_estimates(cases_dir):
-    """[(name, A_f / D, focused.estimate)] of the focused groups' case files."""
+def _family_estimates(cases_dir, family, model):
+    """[(name, parameter, model.estimate)] of a family's case files that exist."""
     rows = []
-    for name, af in FOCUSED:
+    for name, value in family:
         path = os.path.join(cases_dir, name + ".yaml")
         if os.path.exists(path):
-            rows.append((name, af, focused.estimate(focused.case_from_yaml(path), samples=201, modes=20)))
+            rows.append((name, value, model.estimate(model.case_from_yaml(path), samples=201, modes=20)))
     return rows
+
+
+def focused_estimates(cases_dir):
+    """[(name, A_f / D, focused.estimate)] of the focused groups' case files."""
+    return _family_estimates(cases_dir, FOCUSED, focused)
 
 
 def solitary_estimates(cases_dir):
     """[(name, H / D, solitary.estimate)] of the solitary waves' case files."""
-    rows = []
-    for name, h in SOLITARY:
-        path = os.path.join(cases_dir, name + ".yaml")
-        if os.path.exists(path):
-            rows.append((name, h, solitary.estimate(solitary.case_from_yaml(path), samples=201, modes=20)))
-    return rows
+    return _family_estimates(cases_dir, SOLITARY, solitary)
