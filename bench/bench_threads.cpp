@@ -1,11 +1,12 @@
 // bench_threads: the default multi-process demo (cases/default.yaml to t = 0.3 s, services over
 // ipc) on a machine in three conditions, with three thread settings for the services:
 //   conditions: idle; two busy loops (plain spinning threads, one per core of a 2-core machine);
-//               another OpenMP job (an in-process dam break with the default OpenMP settings).
-//   settings:   omp_default  OpenMP's own count and spin-wait (the default)
-//               passive      OMP_WAIT_POLICY=PASSIVE
-//               adaptive     FLOE_THREADS=adaptive: the services' ThreadTuner picks the count per step
-// Each iteration runs the three settings one after the other (the order rotating), so a drift
+//               another OpenMP job (an in-process dam break at OpenMP's own count, FLOE_THREADS=fixed).
+//   settings:   adaptive     the default: the services' ThreadTuner picks the count per step
+//               fixed        FLOE_THREADS=fixed: OpenMP's own count, the launcher's short spin-wait
+//               passive      FLOE_THREADS=fixed OMP_WAIT_POLICY=PASSIVE
+// Each iteration runs the three settings one after the other (the order rotating, three
+// iterations: each setting once in each place), so a drift
 // of the machine moves all alike. Counters: each setting's median wall seconds and its ratio to
 // the best setting of that condition (<setting>_over_best).
 #include <benchmark/benchmark.h>
@@ -86,9 +87,9 @@ class Load {
     } else if (condition == "openmp_job") {
       const fs::path out = fs::temp_directory_path() / "bench_threads_openmp_job";
       job_ = start({(kBin / "floecoupler").string(), "run", std::string(FLOE_SOURCE_DIR) + "/cases/validation/dam_break.yaml",
-                    "--in-process", "--set", "run.t_end=1000", "--out", out.string(), "--overwrite", "--no-progress",
+                    "--in-process", "--set", "run.t_end=1000", "--set", "fluid.tank.lid=true", "--out", out.string(), "--overwrite", "--no-progress",
                     "--no-plots"},
-                   {}, out.string() + ".log");
+                   {"FLOE_THREADS=fixed"}, out.string() + ".log");  // a plain OpenMP job, spinning
       std::this_thread::sleep_for(std::chrono::seconds(2));  // past its set-up
     }
   }
@@ -100,6 +101,11 @@ class Load {
       wait_for(job_);
     }
   }
+  // Whether the load still runs (the OpenMP job has not ended on its own).
+  bool running() const {
+    int status = 0;
+    return job_ < 0 || waitpid(job_, &status, WNOHANG) == 0;
+  }
   Load(const Load&) = delete;
   Load& operator=(const Load&) = delete;
 
@@ -110,9 +116,9 @@ class Load {
 };
 
 const std::map<std::string, std::vector<std::string>> kSettings = {
-    {"omp_default", {}},
-    {"passive", {"OMP_WAIT_POLICY=PASSIVE"}},
-    {"adaptive", {"FLOE_THREADS=adaptive"}},
+    {"adaptive", {}},
+    {"fixed", {"FLOE_THREADS=fixed"}},
+    {"passive", {"FLOE_THREADS=fixed", "OMP_WAIT_POLICY=PASSIVE"}},
 };
 
 double median(std::vector<double> v) {
@@ -137,6 +143,10 @@ void run_condition(benchmark::State& state, const std::string& condition) {
     }
     std::rotate(order.begin(), order.begin() + 1, order.end());
   }
+  if (!load.running()) {
+    state.SkipWithError("the OpenMP job ended before the measurements did; see /tmp/bench_threads_openmp_job.log");
+    return;
+  }
   double best = 1e300;
   for (const auto& [name, v] : walls) best = std::min(best, median(v));
   for (const auto& [name, v] : walls) {
@@ -151,8 +161,8 @@ void BM_DemoBesideAnOpenMPJob(benchmark::State& state) { run_condition(state, "o
 
 }  // namespace
 
-BENCHMARK(BM_DemoIdle)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_DemoBesideBusyLoops)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_DemoBesideAnOpenMPJob)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_DemoIdle)->Unit(benchmark::kSecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_DemoBesideBusyLoops)->Unit(benchmark::kSecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_DemoBesideAnOpenMPJob)->Unit(benchmark::kSecond)->Iterations(3)->UseRealTime();
 
 BENCHMARK_MAIN();

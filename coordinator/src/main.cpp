@@ -13,6 +13,7 @@
 #include "floe/coordinator/replay.hpp"
 #include "floe/coordinator/run.hpp"
 #include "floe/coordinator/sweep.hpp"
+#include "floe/service_kit/thread_tuner.hpp"
 #include "floe/version.hpp"
 
 namespace {
@@ -151,6 +152,12 @@ int main(int argc, char** argv) {
     }
     std::cout << "usage:\n" << (lines.empty() ? std::string(kUsage) : lines);
     return exit_done;
+  }
+  try {  // the solvers, in this process or the services it starts, read it
+    floe::service_kit::adaptive_threads_from_env();
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "floecoupler: " << e.what() << "\n";
+    return exit_bad_input;
   }
   if (cmd == "run") return command_run(args);
   if (cmd == "check") return command_check(args);

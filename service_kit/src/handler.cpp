@@ -46,11 +46,14 @@ std::uint64_t save_atomically(const SolverAdapter& a, const std::string& path) {
   return std::filesystem::file_size(path);
 }
 
-// FLOE_THREADS=adaptive: a ThreadTuner picks the thread count per step; otherwise OpenMP's own
-// count (the default until bench_threads has measured the tuner in each condition).
+// A ThreadTuner picks the thread count per step unless FLOE_THREADS=fixed. The mains check the
+// variable first (a bad value is bad input there); here a bad value keeps OpenMP's own count.
 std::shared_ptr<ThreadTuner> thread_tuner() {
-  const char* mode = std::getenv("FLOE_THREADS");
-  if (mode == nullptr || std::strcmp(mode, "adaptive") != 0) return nullptr;
+  try {
+    if (!adaptive_threads_from_env()) return nullptr;
+  } catch (const std::invalid_argument&) {
+    return nullptr;
+  }
   return std::make_shared<ThreadTuner>(omp_get_max_threads());
 }
 

@@ -8,6 +8,7 @@
 #include "floe/bus/service_bus.hpp"
 #include "floe/config/section.hpp"
 #include "floe/service_kit/service_kit.hpp"
+#include "floe/service_kit/thread_tuner.hpp"
 #include "floe/version.hpp"
 
 namespace floe::service_kit {
@@ -81,6 +82,12 @@ int service_main(int argc, char** argv, const ServiceDescription& s) {
     }
   }
   if (endpoint.empty()) return usage(s, "--connect URL is required");
+  try {
+    adaptive_threads_from_env();
+  } catch (const std::invalid_argument& e) {
+    std::cerr << s.program << ": " << e.what() << "\n";
+    return 2;
+  }
   if (options.curve_server_key.empty() != options.curve_key_dir.empty())
     return usage(s, "CURVE needs both --curve-server-key FILE and --curve-key-dir DIR");
   std::signal(SIGPIPE, SIG_IGN);

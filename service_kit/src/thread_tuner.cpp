@@ -1,8 +1,18 @@
 #include "floe/service_kit/thread_tuner.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
 
 namespace floe::service_kit {
+
+bool adaptive_threads_from_env() {
+  const char* mode = std::getenv("FLOE_THREADS");
+  if (mode == nullptr || std::string(mode) == "adaptive") return true;
+  if (std::string(mode) == "fixed") return false;
+  throw std::invalid_argument("FLOE_THREADS=" + std::string(mode) +
+                              " is not a thread setting: expected adaptive (the default) or fixed");
+}
 
 ThreadTuner::ThreadTuner(int max_threads) {
   for (int c = std::max(1, max_threads); c > 1; c /= 2) counts_.push_back(c);

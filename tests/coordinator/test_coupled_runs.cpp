@@ -48,18 +48,20 @@ void expect_same_checkpoints(const fs::path& a, const fs::path& b, int step, con
 
 }  // namespace
 
-// FLOE_THREADS=adaptive changes the services' thread count between steps (its first trial at one
-// thread comes at step 32, then at least every 256 steps): the solvers give the same bits for any
-// count, so the run's states after 100 macro steps equal those of a run at OpenMP's own count.
+// The default thread setting (adaptive) changes the services' thread count between steps (its
+// first trial at one thread comes at step 32, then at least every 256 steps): the solvers give the
+// same bits for any count, so the run's states after 100 macro steps equal those of a run at
+// OpenMP's own count (FLOE_THREADS=fixed).
 TEST(CoupledRun, AdaptiveThreadsGiveTheSameBits) {
   const fs::path a = scratch("threads_adaptive"), b = scratch("threads_fixed");
   const char* had = std::getenv("OMP_NUM_THREADS");
   const std::string saved = had ? had : "";
   setenv("OMP_NUM_THREADS", "2", 1);  // two counts to choose from, whatever the test's own setting
-  setenv("FLOE_THREADS", "adaptive", 1);
-  const int adaptive = run("run " + kCase + " --out " + a.string() + kSmall + " --stop-after 100", a.string() + ".log");
   unsetenv("FLOE_THREADS");
+  const int adaptive = run("run " + kCase + " --out " + a.string() + kSmall + " --stop-after 100", a.string() + ".log");
+  setenv("FLOE_THREADS", "fixed", 1);
   const int fixed = run("run " + kCase + " --out " + b.string() + kSmall + " --stop-after 100", b.string() + ".log");
+  unsetenv("FLOE_THREADS");
   if (had) setenv("OMP_NUM_THREADS", saved.c_str(), 1);
   else unsetenv("OMP_NUM_THREADS");
   ASSERT_EQ(adaptive, 0) << slurp(a.string() + ".log");

@@ -344,3 +344,23 @@ TEST(BadCases, AFolderARunIsWritingIsRefusedToASecondRun) {
   fs::remove(log);
   fs::remove(out.string() + ".second.log");
 }
+
+// A mistyped FLOE_THREADS is bad input for the coordinator and for a hand-started service: exit 2
+// with one line naming the value and the two settings, no folder made (before, anything but
+// "adaptive" silently meant OpenMP's own count).
+TEST(BadCases, AMistypedThreadSettingIsBadInput) {
+  const fs::path out = scratch("bad_threads");
+  fs::remove_all(out);
+  setenv("FLOE_THREADS", "adaptiv", 1);
+  const Outcome run = run_floecoupler({"run", kFloatingFloe, "--out", out.string(), "--no-progress"}, out.string() + ".log");
+  fs::remove(out.string() + ".service.log");
+  const int service = finish(spawn({kBin + "/ice_service", "--connect", "ipc://" + out.string() + ".sock"},
+                                   out.string() + ".service.log"));
+  const std::string service_output = slurp(out.string() + ".service.log");
+  unsetenv("FLOE_THREADS");
+  check_outcome(run, "FLOE_THREADS=adaptiv", "FLOE_THREADS=adaptiv is not a thread setting: expected adaptive (the default) or fixed", "", out);
+  EXPECT_EQ(service, 2) << service_output;
+  EXPECT_EQ(service_output, "ice_service: FLOE_THREADS=adaptiv is not a thread setting: expected adaptive (the default) or fixed\n");
+  fs::remove(out.string() + ".log");
+  fs::remove(out.string() + ".service.log");
+}

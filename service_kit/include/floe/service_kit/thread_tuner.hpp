@@ -4,7 +4,8 @@
 // a team's barriers wait for whichever thread was descheduled, and fewer threads can be several
 // times faster (issue 33: the demo took 78-114 s beside a test suite against 14-24 s). The solvers
 // give the same bits for any thread count, so changing it between steps changes nothing but the
-// time. Used by every service's handler when FLOE_THREADS=adaptive.
+// time. Used by every solver's handler unless FLOE_THREADS=fixed (bench_threads: the fastest
+// setting measured in each of three conditions, docs/performance.md).
 //
 // The tuner runs at its current count and, every `interval` steps, tries a neighbouring count
 // (the next one down or up in max, max/2, ..., 1, in turn) for a few steps after one warm-up
@@ -12,9 +13,15 @@
 // trial doubles the interval (up to kMaxInterval), so on a steady machine the trials cost well
 // under 1% of the steps, and a change of load is found within kMaxInterval steps.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace floe::service_kit {
+
+// Whether the solvers' handlers tune their thread count: FLOE_THREADS unset or "adaptive" (the
+// default) or "fixed" (OpenMP's own count, OMP_NUM_THREADS). Throws std::invalid_argument with a
+// one-line message for any other value.
+bool adaptive_threads_from_env();
 
 class ThreadTuner {
  public:
