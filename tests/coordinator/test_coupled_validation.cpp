@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -30,44 +31,14 @@ auto columns(const fs::path& csv) { return floe::test::csv_columns(csv); }
 
 }  // namespace
 
-// A floe of density ratio 0.89 (th = 0.04 m, dx = 0.01 m) placed at its Archimedes draft
-// 0.89 th settles within a quarter of a particle spacing of it and stays still: heave
-// amplitude below 1% of th after the settling damping (t > 1.7 s), and the vertical fluid
-// force on it equals its weight within 2% on average.
-TEST(FloatingFloe, SettlesAtArchimedesDraftAndStaysStill) {
-  const fs::path out = fs::temp_directory_path() / ("floe_val_floating_" + std::to_string(getpid()));
-  fs::remove_all(out);
-  ASSERT_EQ(run("run " + kCases + "floating_floe.yaml --in-process --no-progress --no-plots --out " + out.string() +
-                    " --set run.t_end=2.5",
-                out.string() + ".log"),
-            0)
-      << slurp(out.string() + ".log");
-  auto c = columns(out / "timeseries.csv");
-  const double th = 0.04, dx = 0.01, weight = 890.0 * 0.04 * 0.3 * 9.81;
-  double hmin = 1e9, hmax = -1e9, fsum = 0.0;
-  int count = 0;
-  for (std::size_t k = 0; k < c["t_s"].size(); ++k) {
-    if (c["t_s"][k] < 1.7) continue;
-    hmin = std::min(hmin, c["heave_m"][k]);
-    hmax = std::max(hmax, c["heave_m"][k]);
-    fsum += c["force_y_N"][k];
-    ++count;
-  }
-  ASSERT_GT(count, 100);
-  const double mean_heave = 0.5 * (hmin + hmax);
-  // heave > 0 means the floe rose: its draft is 0.89 th - heave.
-  EXPECT_LT(std::abs(mean_heave), 0.25 * dx) << "draft " << 0.89 * th - mean_heave << " m vs Archimedes " << 0.89 * th;
-  EXPECT_LT(0.5 * (hmax - hmin), 0.01 * th) << "heave amplitude after settling";
-  EXPECT_NEAR(fsum / count, weight, 0.02 * weight) << "mean vertical fluid force vs the floe's weight";
-  fs::remove_all(out);
-}
-
 // The draft a floe settles at is set by the water under it. The fluid's top row under a floe sits
 // one spacing below the floe's bottom row whatever the floe's bottom (fluid_service setup.cpp):
 // before, a lattice row cut at the bottom left up to a spacing of void, and floes of density ratio
 // 0.89 and 0.7 started at their drafts settled 0.31 and 0.21 dx too high (0.5, whose bottom is a
 // lattice line, 0.015 dx). Measured now: -0.090, -0.026 and -0.008 dx. The draft is measured from
 // the water level the probes see away from the floe (the block compresses under its own weight).
+// After the settling damping (t > 1.7 s) each floe stays still, its heave amplitude below 1% of
+// th, and the vertical fluid force on it equals its weight within 2% on average.
 TEST(FloatingFloe, SettlesAtItsArchimedesDraftForEachDensity) {
   const double D = 0.2, th = 0.04, dx = 0.01;
   for (double ratio : {0.89, 0.7, 0.5}) {
@@ -81,9 +52,14 @@ TEST(FloatingFloe, SettlesAtItsArchimedesDraftForEachDensity) {
               0)
         << slurp(out.string() + ".log");
     auto c = columns(out / "timeseries.csv");
-    double heave = 0.0, level = 0.0;
-    int count = 0;
+    double heave = 0.0, level = 0.0, hmin = 1e9, hmax = -1e9, force = 0.0;
+    int count = 0, still = 0;
     for (std::size_t k = 0; k < c["t_s"].size(); ++k) {
+      if (c["t_s"][k] < 1.7) continue;
+      hmin = std::min(hmin, c["heave_m"][k]);
+      hmax = std::max(hmax, c["heave_m"][k]);
+      force += c["force_y_N"][k];
+      ++still;
       if (c["t_s"][k] < 2.0) continue;
       heave += c["heave_m"][k];
       level += 0.5 * (c["fluid_eta_0_m"][k] + c["fluid_eta_1_m"][k]);
@@ -93,6 +69,11 @@ TEST(FloatingFloe, SettlesAtItsArchimedesDraftForEachDensity) {
     const double draft = (D + level / count) - (bottom + heave / count);
     EXPECT_NEAR(draft, ratio * th, 0.15 * dx) << "density ratio " << ratio << ": draft " << draft / dx
                                              << " dx against Archimedes " << ratio * th / dx << " dx";
+    EXPECT_LT(0.5 * (hmax - hmin), 0.01 * th) << "density ratio " << ratio << ": heave amplitude after settling";
+    const double weight = 1000.0 * ratio * th * 0.3 * 9.81;
+    EXPECT_NEAR(force / still, weight, 0.02 * weight) << "density ratio " << ratio << ": mean vertical fluid force";
+    std::printf("[ measure  ] density ratio %.2f: draft %+.3f dx from Archimedes, heave amplitude %.4f th, force %.4f W\n",
+                ratio, (draft - ratio * th) / dx, 0.5 * (hmax - hmin) / th, force / still / weight);
     fs::remove_all(out);
   }
 }
