@@ -14,7 +14,7 @@
 #include "floe/coordinator/run.hpp"
 #include "floe/coordinator/sweep.hpp"
 #include "floe/service_kit/thread_tuner.hpp"
-#include "floe/version.hpp"
+#include "floe/build_version.hpp"
 
 namespace {
 
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
     return args.empty() ? exit_bad_input : exit_done;
   }
   if (args[0] == "--version") {
-    std::cout << "floecoupler " << FLOE_VERSION << " (protocol v" << floe::bus::kProtocolVersion << ")\n";
+    std::cout << "floecoupler " << floe::build_version() << " (protocol v" << floe::bus::kProtocolVersion << ")\n";
     return exit_done;
   }
   const std::string cmd = args[0];

@@ -23,7 +23,7 @@
 #include "floe/bus/coordinator_bus.hpp"
 #include "floe/bus/trace.hpp"
 #include "floe/config/section.hpp"
-#include "floe/version.hpp"
+#include "floe/build_version.hpp"
 #include "floe/coordinator/breakup.hpp"
 #include "floe/coordinator/case_file.hpp"
 #include "floe/coordinator/checkpoint_state.hpp"
@@ -48,7 +48,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr const char* kVersion = FLOE_VERSION;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -726,7 +725,7 @@ void Run::write_summary(const std::string& status, const std::string& error) {
                 Json::object().set("name", Json::string(h.solver_name())).set("version", Json::string(h.solver_version())));
   j.set("solvers", std::move(solvers));
   j.set("protocol_version", Json::integer(bus::kProtocolVersion));
-  j.set("floecoupler_version", Json::string(kVersion));
+  j.set("floecoupler_version", Json::string(floe::build_version()));
   j.set("last_checkpoint", Json::string(last_checkpoint_));
   j.set("output_dir", Json::string(fs::absolute(out_).string()));
   write_file_atomically(out_ / "summary.json", j.dump());

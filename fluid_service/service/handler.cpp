@@ -5,7 +5,7 @@
 
 #include "floe/config/memory_budget.hpp"
 #include "floe/config/section.hpp"
-#include "floe/version.hpp"
+#include "floe/build_version.hpp"
 #include "floe/ice_service/handler.hpp"
 #include "floe/fluid/solver.hpp"
 #include "floe/service_kit/outputs.hpp"
@@ -131,7 +131,7 @@ floe::v1::Hello hello() {
   floe::v1::Hello h;
   h.set_role(floe::v1::FLUID);
   h.set_solver_name("floe_fluid");
-  h.set_solver_version(FLOE_VERSION);
+  h.set_solver_version(floe::build_version());
   h.add_capabilities("checkpoint");
   h.add_capabilities("snapshot");
   h.add_capabilities("adami_pressure");

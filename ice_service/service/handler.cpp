@@ -9,7 +9,7 @@
 
 #include "floe/config/memory_budget.hpp"
 #include "floe/config/section.hpp"
-#include "floe/version.hpp"
+#include "floe/build_version.hpp"
 #include "floe/ice/ice_solver.hpp"
 #include "floe/service_kit/outputs.hpp"
 #include "rigid_floe.hpp"
@@ -290,7 +290,7 @@ floe::v1::Hello hello(const std::string& model) {
   floe::v1::Hello h;
   h.set_role(floe::v1::ICE);
   h.set_solver_name(model.empty() ? "floe_ice" : "floe_ice/" + model);
-  h.set_solver_version(FLOE_VERSION);
+  h.set_solver_version(floe::build_version());
   h.add_capabilities("checkpoint");
   h.add_capabilities("snapshot");
   h.add_capabilities("separation");

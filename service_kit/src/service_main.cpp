@@ -9,7 +9,7 @@
 #include "floe/config/section.hpp"
 #include "floe/service_kit/service_kit.hpp"
 #include "floe/service_kit/thread_tuner.hpp"
-#include "floe/version.hpp"
+#include "floe/build_version.hpp"
 
 namespace floe::service_kit {
 
@@ -72,7 +72,7 @@ int service_main(int argc, char** argv, const ServiceDescription& s) {
         print_usage(s, std::cout);
         return 0;
       } else if (a == "--version") {
-        std::cout << s.program << " " << FLOE_VERSION << " (protocol v" << bus::kProtocolVersion << ")\n";
+        std::cout << s.program << " " << floe::build_version() << " (protocol v" << bus::kProtocolVersion << ")\n";
         return 0;
       } else {
         return usage(s, "unknown argument '" + a + "'");

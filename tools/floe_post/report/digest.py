@@ -291,5 +291,18 @@ def digest(runs, name):
          "digested": datetime.date.today().isoformat(),
          "summary": {k: summary.get(k) for k in SUMMARY_KEYS} if summary else None,
          "progress": None if summary else prog, "wall_seconds": wall, "legs": legs, "started": started(runs, name)}
+    d["code"] = code_versions(summary)
     d.update(reference_curves(runs, name) if name in REFERENCE_RUNS else paper_run_fields(runs, name, summary))
     return d
+
+
+def code_versions(summary):
+    """The builds that made the run, from its summary.json (the last leg's, for a resumed run):
+    {"floecoupler", "fluid", "ice"} versions, "0.1.0+g<commit>" since the builds name their commit;
+    None without a summary."""
+    if not summary:
+        return None
+    solvers = summary.get("solvers") or {}
+    return {"floecoupler": summary.get("floecoupler_version"),
+            "fluid": (solvers.get("fluid") or {}).get("version"),
+            "ice": (solvers.get("ice") or {}).get("version")}

@@ -164,11 +164,21 @@ def focused_lines(best):
     return lines
 
 
+def code_text(d):
+    """The build of the ice solver that made the run: "0.1.0+g<commit>", or why it is not known."""
+    code = d.get("code")
+    if not code:
+        return "not recorded (digested before builds named their commit)" if "code" not in d else "no summary yet"
+    ice = code.get("ice") or code.get("floecoupler")
+    return ice if ice and "+g" in ice else f"{ice or '?'} (no commit: built before builds named it)"
+
+
 def runs_lines(best):
-    """Which machine digested each run, and when the runner started it."""
+    """Which machine digested each run, when the runner started it, and which build ran it."""
     shown = [d for d in best.values() if d]
     if not shown:
         return []
-    return ["", "## Runs", "", "| run | machine | started | digested |", "|---|---|---|---|"] + [
-        f"| {d['name']} | {d['host']} ({d['machine']}, {d['cores']} cores) | {d.get('started') or '-'} | {d['digested']} |"
+    return ["", "## Runs", "", "| run | machine | started | digested | ice solver build |", "|---|---|---|---|---|"] + [
+        f"| {d['name']} | {d['host']} ({d['machine']}, {d['cores']} cores) | {d.get('started') or '-'} | {d['digested']} "
+        f"| {code_text(d)} |"
         for d in shown]
