@@ -521,8 +521,9 @@ class Archive(SyntheticRuns):
         self.write_progress(later, "case_b", 35.0)
         self.assertIn("t = 35 sqrt(D/g), macro step 300", self.report(later, "--archive", self.archive))
 
-    def tank_run(self, runs, name, tank, started, t, finished=False):
-        """RUNS/NAME in a tank of TANK D, started by the runner at STARTED, at t / sqrt(D/g)."""
+    def tank_run(self, runs, name, tank, started, t, finished=False, broken_when_interrupted=False):
+        """RUNS/NAME in a tank of TANK D, started by the runner at STARTED, at t / sqrt(D/g)
+        (finished, or interrupted after the floe broke, or neither)."""
         self.write_progress(runs, name, t)
         with open(os.path.join(runs, name, "case.yaml"), "w") as f:
             f.write(f"units: {{D: 0.4}}\nfluid: {{dx: 0.0125 D, tank: {{length: {tank} D}}}}\n")
@@ -533,6 +534,10 @@ class Archive(SyntheticRuns):
         if finished:
             with open(summary, "w") as f:
                 json.dump({"status": "completed", "depth_m": 0.4, "fracture_length_over_D": 1.6, "pieces": 2,
+                           "t_end_nd": t}, f)
+        elif broken_when_interrupted:
+            with open(summary, "w") as f:
+                json.dump({"status": "interrupted", "depth_m": 0.4, "fracture_length_over_D": 1.5, "pieces": 2,
                            "t_end_nd": t}, f)
         elif os.path.exists(summary):
             os.remove(summary)
@@ -563,6 +568,17 @@ class Archive(SyntheticRuns):
         # replace its own t = 10.
         self.tank_run(new, "case_b", 14, "2026-12-19T09:00:00Z", 4.0)
         self.assertIn("t = 10 sqrt(D/g)", self.report(new, "--archive", self.archive))
+
+    def test_a_broken_floe_stands_until_the_run_at_another_resolution_has_its_answer(self):
+        # Case A at D/60 was interrupted after it broke the floe; its D/80 run just started must
+        # not replace it (it did: the newer of two unfinished runs stood).
+        old, new = os.path.join(self.runs, "old"), os.path.join(self.runs, "new")
+        self.tank_run(old, "case_b", 21, "2026-12-10T08:00:00Z", 37.0, broken_when_interrupted=True)
+        self.tank_run(new, "case_b", 14, "2026-12-19T08:00:00Z", 0.2)
+        for order in ((old, new), (new, old)):
+            self.assertIn("| case_b | D/80 | 21 D | 1.5 |", self.report(*order, "--archive", self.archive))
+        self.tank_run(new, "case_b", 14, "2026-12-19T08:00:00Z", 40.0, broken_when_interrupted=True)
+        self.assertIn("| case_b | D/80 | 14 D | 1.5 |", self.report(new, "--archive", self.archive))
 
     def test_a_damaged_digest_is_named(self):
         with open(os.path.join(self.archive, "case_a.json"), "w") as f:

@@ -30,16 +30,24 @@ def same_tank(a, b):
                for k in ("dx_over_D", "tank_over_D", "focus_along_over_D"))
 
 
+def concluded(d):
+    """Whether a digest has the run's answer: the run finished, or it measured a fracture length
+    or a crack through the thickness before it was interrupted."""
+    s = d.get("summary") or {}
+    return advancement(d)[0] == 1 or s.get("fracture_length_over_D") is not None or d.get("crack") is not None
+
+
 def supersedes(fresh, chosen):
     """Whether a fresh digest replaces the one chosen so far. Within one tank, the more advanced
-    (a fresh one wins a tie). From two tanks, the finished one if only one is; else the newer run
-    (by its .started; one without counts as older), so that a finished run of the old tank stands
-    until the new tank's run is finished too, in whatever order the folders come."""
+    (a fresh one wins a tie). From two tanks (or resolutions), the concluded one (finished, or
+    broken before an interruption) if only one is; else the newer run (by its .started; one without
+    counts as older), so that a concluded run of the old tank stands until the new tank's run has
+    its answer too, in whatever order the folders come."""
     if chosen is None:
         return True
     if same_tank(fresh, chosen):
         return advancement(fresh) >= advancement(chosen)
-    done_fresh, done_chosen = advancement(fresh)[0] == 1, advancement(chosen)[0] == 1
+    done_fresh, done_chosen = concluded(fresh), concluded(chosen)
     if done_fresh != done_chosen:
         return done_fresh
     return (fresh.get("started") or "") >= (chosen.get("started") or "")
