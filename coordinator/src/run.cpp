@@ -1,4 +1,5 @@
 #include "floe/coordinator/run.hpp"
+#include "floe/coordinator/run_summary.hpp"
 
 #include <unistd.h>
 
@@ -63,13 +64,7 @@ std::string read_text(const fs::path& p) {
 
 // The case_name of the folder's summary.json, else the folder's own name.
 std::string earlier_run_name(const fs::path& out) {
-  std::ifstream in(out / "summary.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str(), key = "\"case_name\": \"";
-  if (const auto at = text.find(key); at != std::string::npos)
-    if (const auto end = text.find('"', at + key.size()); end != std::string::npos)
-      return text.substr(at + key.size(), end - at - key.size());
+  if (const RunSummary s = read_run_summary(out); !s.case_name.empty()) return s.case_name;
   fs::path folder = fs::absolute(out).lexically_normal();
   if (folder.filename().empty()) folder = folder.parent_path();  // "DIR/"
   return folder.filename().string();

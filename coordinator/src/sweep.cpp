@@ -1,4 +1,5 @@
 #include "floe/coordinator/sweep.hpp"
+#include "floe/coordinator/run_summary.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -33,19 +34,6 @@ std::string slurp_file(const fs::path& file) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-double summary_number(const std::string& text, const std::string& key) {
-  const auto at = text.find("\"" + key + "\": ");
-  if (at == std::string::npos) return NAN;
-  return std::atof(text.c_str() + at + key.size() + 4);
-}
-
-std::string summary_status(const std::string& text) {
-  const std::string key = "\"status\": \"";
-  const auto at = text.find(key);
-  if (at == std::string::npos) return "";
-  return text.substr(at + key.size(), text.find('"', at + key.size()) - at - key.size());
 }
 
 }  // namespace
@@ -136,7 +124,8 @@ int sweep_command(const std::vector<std::string>& args) {
     std::snprintf(value, sizeof value, "%.10g", strain);
     o.overrides.push_back("run.stop_at_plastic_strain=" + std::string(value));
     // A run left in the folder by an earlier sweep counts only if it ran this very case.
-    const std::string before = slurp_file(folder / "summary.json"), status = summary_status(before);
+    const RunSummary before = read_run_summary(folder);
+    const std::string& status = before.status;
     std::string hash;
     try {
       hash = load_case(file, o.overrides).hash;
@@ -146,10 +135,9 @@ int sweep_command(const std::vector<std::string>& args) {
       std::printf("  rho g H / sigma_f = %.4f (H = %.5g m): not run, the case refuses this height\n", ratio, height);
       return exit_bad_input;
     }
-    const bool same_case = before.empty() ? case_hash(slurp_file(folder / "case.yaml")) == hash
-                                          : before.find("\"case_hash\": \"" + hash + "\"") != std::string::npos;
+    const bool same_case = before.present ? before.case_hash == hash : case_hash(slurp_file(folder / "case.yaml")) == hash;
     // A run judged before the test away from the floe's ends may have stopped at a chip.
-    const bool judged_away_from_ends = before.find("\"max_plastic_strain_away_from_ends\": ") != std::string::npos;
+    const bool judged_away_from_ends = !std::isnan(before.max_plastic_strain_away_from_ends);
     int rc = 0;
     const char* how = "completed";
     if (same_case && status == "completed" && judged_away_from_ends) {
@@ -172,15 +160,15 @@ int sweep_command(const std::vector<std::string>& args) {
       rc = run_case(o);
     }
     // Chips at the floe's ends do not break it.
-    const std::string summary = slurp_file(folder / "summary.json");
-    const double eps = summary_number(summary, "max_plastic_strain_away_from_ends");
+    const RunSummary summary = read_run_summary(folder);
+    const double eps = summary.max_plastic_strain_away_from_ends;
     std::printf("  rho g H / sigma_f = %.4f (H = %.5g m): %s, max plastic strain away from the ends %.4g\n", ratio, height,
                 rc == 0 ? how : "FAILED", eps);
     results.push(Json::object()
                      .set("ratio", Json::number(ratio))
                      .set("height_m", Json::number(height))
                      .set("exit_code", Json::integer(rc))
-                     .set("max_plastic_strain", Json::number(summary_number(summary, "max_plastic_strain")))
+                     .set("max_plastic_strain", Json::number(summary.max_plastic_strain))
                      .set("max_plastic_strain_away_from_ends", Json::number(eps))
                      .set("folder", Json::string(folder.string())));
     if (rc != 0) {

@@ -1,5 +1,6 @@
 // summary.json writer and the coordinator checkpoint round trip.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <iterator>
@@ -10,6 +11,7 @@
 #include "floe/coordinator/checkpoint_state.hpp"
 #include "floe/coordinator/outputs.hpp"
 #include "floe/coordinator/progress.hpp"
+#include "floe/coordinator/run_summary.hpp"
 
 using namespace floe::coordinator;
 
@@ -34,6 +36,34 @@ TEST(Json, EscapesAndNests) {
   EXPECT_NE(s.find("\"status\": \"failed \\\"x\\\"\\n\""), std::string::npos) << s;
   EXPECT_NE(s.find("\"bad\": null"), std::string::npos) << s;
   EXPECT_NE(s.find("0.5"), std::string::npos) << s;
+}
+
+// What a sweep and a refused run read back from a summary.json the run wrote: parsed, so a key
+// inside a string (an error message quoting one) or a nested object cannot be taken for it, a
+// NaN (written as null) reads as NaN, and a missing or damaged file reads as no summary.
+TEST(RunSummary, ReadsBackWhatTheRunWrote) {
+  const auto dir = std::filesystem::temp_directory_path() / ("floe_summary_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  EXPECT_FALSE(read_run_summary(dir).present);
+  Json j = Json::object();
+  j.set("status", Json::string("failed"))
+      .set("error", Json::string("fluid: \"case_hash\": \"feed\", \"max_plastic_strain\": 9"))
+      .set("case", Json::object().set("case_name", Json::string("nested")))
+      .set("case_name", Json::string("case_b"))
+      .set("case_hash", Json::string("6a0d683f49c433aa"))
+      .set("max_plastic_strain", Json::number(0.125))
+      .set("max_plastic_strain_away_from_ends", Json::number(std::nan("")));
+  std::ofstream(dir / "summary.json") << j.dump();
+  const RunSummary s = read_run_summary(dir);
+  EXPECT_TRUE(s.present);
+  EXPECT_EQ(s.status, "failed");
+  EXPECT_EQ(s.case_name, "case_b");
+  EXPECT_EQ(s.case_hash, "6a0d683f49c433aa");
+  EXPECT_EQ(s.max_plastic_strain, 0.125);
+  EXPECT_TRUE(std::isnan(s.max_plastic_strain_away_from_ends));
+  std::ofstream(dir / "summary.json") << "{\"status\": \"compl";  // cut off while written
+  EXPECT_FALSE(read_run_summary(dir).present);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CoordinatorCheckpoint, RoundTripsBitExactly) {
