@@ -5,6 +5,8 @@
 // the segment f -> i.
 #include <cmath>
 
+#include "floe/sph/monaghan_viscosity.hpp"
+
 namespace floe::coupling {
 
 struct Vec2 {
@@ -83,8 +85,8 @@ inline Vec2 fluid_dummy_pair_force(const PairSide& f, const PairSide& i, const P
   const double vr = dvx * dx + dvy * dy;
   double pi = 0.0;
   if (vr < 0.0) {  // Monaghan viscosity only for approaching particles (Eq. 10)
-    const double mu = pp.h * vr / (r2 + 0.01 * pp.h * pp.h);
-    pi = -pp.alpha * pp.sound_speed * mu / (0.5 * (f.rho + i.rho));
+    const double mu = sph::monaghan_mu(vr, r2, pp.h, 0.01 * pp.h * pp.h);
+    pi = sph::monaghan_pi(mu, 0.5 * (f.rho + i.rho), pp.alpha * pp.sound_speed);
   }
   const double scale = -f.mass * i.mass * ((f.p + i.p) / (f.rho * i.rho) + pi) * gw;
   return {scale * dx, scale * dy};

@@ -3,6 +3,7 @@
 // Notation: x_ij = x_i - x_j, grad_i W_ij = F(r) x_ij with F = (dW/dr)/r < 0, V_j = m_j / rho_j.
 // Templates on T = double or simd::vd (simd::lanes pairs at once, the same operations per lane).
 #include "floe/fluid/simd.hpp"
+#include "floe/sph/monaghan_viscosity.hpp"
 
 namespace floe::fluid {
 
@@ -29,8 +30,8 @@ template <class T>
 inline T momentum_pair(T p_i, T p_j, T rho_i, T rho_j, T vdotx, T r2, double h, double alpha_c,
                        double h2_001) {
   const T s = (p_i + p_j) / (rho_i * rho_j);
-  const T mu = h * vdotx / (r2 + h2_001);
-  return pick(vdotx < T{}, s + -alpha_c * mu / (0.5 * (rho_i + rho_j)), s);
+  const T mu = sph::monaghan_mu(vdotx, r2, h, h2_001);
+  return pick(vdotx < T{}, s + sph::monaghan_pi(mu, T(0.5 * (rho_i + rho_j)), alpha_c), s);
 }
 
 // Eq. 12, XSPH: dx_i/dt = v_i + eps sum_j (m_j / rho_j) (v_j - v_i) W_ij; this is the pair

@@ -1,7 +1,8 @@
 #pragma once
-// Monaghan artificial viscosity Pi_ij of Eqs. 10-11 (Monaghan & Gingold 1983):
-// Pi_ij = (-alpha c mu_ij + beta mu_ij^2) / rhobar_ij when v_ij . x_ij < 0, else 0,
-// mu_ij = h v_ij . x_ij / (r^2 + 0.01 h^2); c is the ice sound speed q_I = sqrt(K / rho).
+// The ice's Monaghan viscosity Pi_ij of Eq. 11 (floe/sph/monaghan_viscosity.hpp) on a pair given
+// by its relative velocity and position; c is the ice sound speed q_I = sqrt(K / rho).
+#include "floe/sph/monaghan_viscosity.hpp"
+
 namespace floe::ice {
 
 inline double artificial_viscosity(double vx_ij, double vy_ij, double x_ij, double y_ij, double r2,
@@ -9,8 +10,7 @@ inline double artificial_viscosity(double vx_ij, double vy_ij, double x_ij, doub
                                    double beta) {
   const double vr = vx_ij * x_ij + vy_ij * y_ij;
   if (vr >= 0.0) return 0.0;
-  const double mu = h * vr / (r2 + 0.01 * h * h);
-  return (-alpha * sound_speed * mu + beta * mu * mu) / rho_mean;
+  return sph::monaghan_pi(sph::monaghan_mu(vr, r2, h, 0.01 * h * h), rho_mean, alpha * sound_speed, beta);
 }
 
 }  // namespace floe::ice
