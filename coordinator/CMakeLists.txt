@@ -14,6 +14,7 @@ add_library(floe_coordinator
   src/progress.cpp
   src/replay.cpp
   src/run.cpp
+  src/run_folder.cpp
   src/run_summary.cpp
   src/schedule.cpp
   src/stop_rules.cpp
