@@ -5,6 +5,7 @@ add_library(floe_coordinator
   src/check.cpp
   src/crack_tracker.cpp
   src/folder_lock.cpp
+  src/handshake.cpp
   src/checkpoint_state.cpp
   src/keygen.cpp
   src/interrupt.cpp

@@ -1,5 +1,6 @@
 // `floecoupler replay` and the driver shared with `floecoupler serve` (replay.hpp, docs/replay.md).
 #include "floe/coordinator/replay.hpp"
+#include "floe/coordinator/handshake.hpp"
 
 #include <unistd.h>
 
@@ -451,26 +452,27 @@ int drive_session(const ReplayOptions& opt, const ReplayDriverSetup& setup, std:
   }
   std::map<bus::Role, v1::Hello> hellos;
   const auto deadline = Clock::now() + std::chrono::seconds(opt.wait_for_service_s);
-  for (;;) {
-    try {
-      hellos = link->accept({opt.role}, case_hash(case_text), case_text, session.accept.run_id(),
-                            std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
-      break;
-    } catch (const bus::Timeout&) {
-      if (child && !child->running()) {
-        err << me << ": the " << role << " service (" << child->describe() << ") exited with status "
-            << child->exit_status() << " before it was accepted; see its message above\n";
-        return exit_service_failed;
-      }
-      if (Clock::now() >= deadline) {
-        err << me << ": no " << role << " service connected to " << link->endpoint() << " within "
-            << opt.wait_for_service_s << " s; start it with --connect " << link->endpoint() << "\n";
-        return exit_service_failed;
-      }
-    } catch (const bus::BusError& e) {
-      err << me << ": handshake failed: " << e.what() << "\n";
-      return exit_service_failed;
-    }
+  struct ServiceEnded {};
+  auto service_ended = [&] {
+    err << me << ": the " << role << " service (" << child->describe() << ") exited with status "
+        << child->exit_status() << " before it was accepted; see its message above\n";
+    return exit_service_failed;
+  };
+  try {
+    hellos = accept_in_slices(*link, {opt.role}, case_hash(case_text), case_text, session.accept.run_id(), deadline,
+                              [&] {
+                                if (child && !child->running()) throw ServiceEnded{};
+                              });
+  } catch (const ServiceEnded&) {
+    return service_ended();
+  } catch (const bus::Timeout&) {
+    if (child && !child->running()) return service_ended();
+    err << me << ": no " << role << " service connected to " << link->endpoint() << " within "
+        << opt.wait_for_service_s << " s; start it with --connect " << link->endpoint() << "\n";
+    return exit_service_failed;
+  } catch (const bus::BusError& e) {
+    err << me << ": handshake failed: " << e.what() << "\n";
+    return exit_service_failed;
   }
   const v1::Hello& hello = hellos.at(opt.role);
   out << me << ": " << role << " service " << hello.solver_name() << " " << hello.solver_version()

@@ -1,4 +1,5 @@
 #include "floe/coordinator/run.hpp"
+#include "floe/coordinator/handshake.hpp"
 #include "floe/coordinator/run_folder.hpp"
 
 #include <unistd.h>
@@ -245,21 +246,8 @@ void Run::start_peers() {
                                      : std::string())
                   << "\n";
     const auto deadline = Clock::now() + std::chrono::milliseconds(std::max<std::uint32_t>(30000, case_.run.timeout_ms));
-    for (;;) {
+    auto give_up_early = [&] {
       if (const int sig = InterruptWatch::received()) throw HandshakeInterrupted{sig};
-      try {
-        hellos_ = bus_->accept(roles, case_.hash, case_.text, run_id,
-                               std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
-        break;
-      } catch (const bus::Timeout& e) {
-        if (Clock::now() >= deadline) {
-          if (!security.curve) throw;
-          throw bus::Timeout(std::string(e.what()) +
-                             " (with CURVE, a service given another --curve-server-key than this coordinator's public "
-                             "key, or one without CURVE, cannot connect and is not logged; one whose key is not in "
-                             "client_key_dir is)");
-        }
-      }
       const std::vector<bus::Role> connected = bus_->roles();
       for (std::size_t k = 0; k < children_.size(); ++k)
         if (const int status = children_[k].exit_status();
@@ -269,6 +257,16 @@ void Run::start_peers() {
                               (status == 127 ? " (127: it could not be executed; expected the build's bin/ folder "
                                                "beside floecoupler, the program on PATH, or run.services.ROLE.command)"
                                              : ""));
+    };
+    if (const int sig = InterruptWatch::received()) throw HandshakeInterrupted{sig};
+    try {
+      hellos_ = accept_in_slices(*bus_, roles, case_.hash, case_.text, run_id, deadline, give_up_early);
+    } catch (const bus::Timeout& e) {
+      if (!security.curve) throw;
+      throw bus::Timeout(std::string(e.what()) +
+                         " (with CURVE, a service given another --curve-server-key than this coordinator's public "
+                         "key, or one without CURVE, cannot connect and is not logged; one whose key is not in "
+                         "client_key_dir is)");
     }
     watch_children_ = true;
     const auto reply_timeout = std::chrono::milliseconds(case_.run.reply_timeout_ms);
