@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -49,7 +48,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -258,7 +256,7 @@ void Run::start_peers() {
                                                "beside floecoupler, the program on PATH, or run.services.ROLE.command)"
                                              : ""));
     };
-    if (const int sig = InterruptWatch::received()) throw HandshakeInterrupted{sig};
+    give_up_early();  // an interrupt or a command that failed before the first slice
     try {
       hellos_ = accept_in_slices(*bus_, roles, case_.hash, case_.text, run_id, deadline, give_up_early);
     } catch (const bus::Timeout& e) {

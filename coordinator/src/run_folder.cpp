@@ -36,20 +36,6 @@ std::string earlier_run_name(const fs::path& out) {
   return folder.filename().string();
 }
 
-}  // namespace
-
-void remove_stale_sockets() {
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator("/tmp", ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("floecoupler-", 0) != 0 || e.path().extension() != ".sock") continue;
-    const long pid = std::atol(name.c_str() + 12);
-    if (pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
-  }
-}
-
-namespace {
-
 // A folder holds a run when an earlier floecoupler run wrote into it.
 bool holds_run(const fs::path& out) {
   std::error_code ec;
@@ -105,6 +91,16 @@ void prepare_out_dir(const fs::path& out, bool resume, bool plots, bool overwrit
 }
 
 }  // namespace
+
+void remove_stale_sockets() {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/tmp", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("floecoupler-", 0) != 0 || e.path().extension() != ".sock") continue;
+    const long pid = std::atol(name.c_str() + 12);
+    if (pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
+  }
+}
 
 RunFolder prepare_run_folder(const RunOptions& opt, std::optional<FolderLock>& lock) {
   Case c;
