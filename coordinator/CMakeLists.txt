@@ -4,21 +4,27 @@ add_library(floe_coordinator
   src/case_file.cpp
   src/check.cpp
   src/crack_tracker.cpp
+  src/floe_observer.cpp
   src/folder_lock.cpp
   src/handshake.cpp
   src/checkpoint_state.cpp
   src/keygen.cpp
   src/interrupt.cpp
   src/launcher.cpp
+  src/message_compare.cpp
   src/outputs.cpp
   src/peer.cpp
   src/progress.cpp
+  src/recorded_session.cpp
   src/replay.cpp
   src/run.cpp
   src/run_folder.cpp
+  src/run_services.cpp
   src/run_summary.cpp
   src/schedule.cpp
+  src/series_recorder.cpp
   src/stop_rules.cpp
+  src/summary_writer.cpp
   src/sweep.cpp
   src/serve.cpp
 )

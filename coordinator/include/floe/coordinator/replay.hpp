@@ -18,72 +18,11 @@
 #include <vector>
 
 #include "floe/bus/common.hpp"
+#include "floe/coordinator/message_compare.hpp"
+#include "floe/coordinator/recorded_session.hpp"
 #include "floe/v1/floe.pb.h"
 
 namespace floe::coordinator {
-
-// ---- field-by-field comparison (protobuf reflection) -------------------------------------
-
-// Largest difference seen in one field (path without element indices, e.g.
-// "ice_step_reply.ice.x").
-struct FieldDifference {
-  std::uint64_t differing = 0;  // elements that differed beyond the tolerance
-  double max_abs = 0.0;         // largest |recorded - replayed| over all compared elements
-  double max_rel = 0.0;         // largest relative difference (see compare_messages)
-  bool numeric = false;         // a number differed (not only presence, a size, a flag or a text)
-  std::uint64_t nan = 0;        // elements NaN on one side only (no |diff| for those)
-};
-
-// The first element that differed beyond the tolerance.
-struct FirstDifference {
-  bool found = false;
-  std::string field;     // full path with indices, e.g. "ice_step_reply.ice.x[12]"
-  std::string recorded;  // both values as text (doubles with 17 digits)
-  std::string replayed;
-};
-
-struct Comparison {
-  FirstDifference first;
-  std::map<std::string, FieldDifference> fields;  // every field that differed at least once
-  bool equal() const { return !first.found; }
-};
-
-// Compares two messages of the same type over all fields (set or not): scalars, strings,
-// enums, nested messages, repeated fields element-wise (a length difference is a
-// difference). Doubles and floats: with tolerance 0 they must be bit-identical; otherwise
-// |a - b| <= tolerance * max(|a|, |b|, s) where s is the largest |value| of the recorded
-// repeated field the element belongs to (so values near zero in an array of large ones are
-// judged on the array's scale). Skipped: Scalars whose name ends in "_wall_s" (wall-clock
-// diagnostics), every field named in `ignore` (paths without indices, e.g. "header.seq").
-// Differences are accumulated into `result` (call repeatedly over a replay).
-void compare_messages(const google::protobuf::Message& recorded, const google::protobuf::Message& replayed,
-                      double tolerance, const std::vector<std::string>& ignore, Comparison& result);
-
-// ---- trace contents ----------------------------------------------------------------------
-
-// One recorded exchange with the service of one role: the request the coordinator sent and
-// the reply it got (has_reply false when the trace ends before it).
-struct RecordedExchange {
-  floe::v1::Envelope request;
-  floe::v1::Envelope reply;
-  bool has_reply = false;
-  std::int64_t request_wall_ns = 0;  // when the coordinator sent / received them
-  std::int64_t reply_wall_ns = 0;
-};
-
-struct RecordedSession {
-  bus::Role role = floe::v1::ROLE_UNSPECIFIED;
-  floe::v1::Hello hello;    // the recorded service's Hello
-  floe::v1::Accept accept;  // the Accept it got: run id, case text, heartbeat and timeout
-  std::vector<RecordedExchange> exchanges;  // in order; heartbeats and handshake excluded
-  std::uint64_t records = 0;                // complete records in the trace
-  bool clean = true;                        // false: the trace is cut or corrupt ...
-  std::string stop_message;                 // ... and this says where
-};
-
-// Reads the exchanges with the service of `role`. Throws std::runtime_error (bad input)
-// when the trace cannot be read or has no accepted service of that role.
-RecordedSession read_session(const std::string& trace_path, bus::Role role);
 
 // ---- the commands ------------------------------------------------------------------------
 
