@@ -15,7 +15,7 @@ target_link_libraries(fluid_validation_tests PRIVATE floe_fluid GTest::gtest_mai
 target_compile_definitions(fluid_validation_tests PRIVATE
   FLOE_SOURCE_DIR="${FLOE_SOURCE_DIR}" FLOE_TEST_DATA_DIR="${FLOE_TEST_DATA_DIR}")
 floe_target_defaults(fluid_validation_tests)
-foreach(name StillTank StillTankSmallKernel StillTankHexagonal DamBreak SolitaryWave RegularWave)
+foreach(name StillTank StillTankSmallKernel StillTankHexagonal DamBreak SolitaryWave RegularWave FocusedGroup)
   add_test(NAME fluid_validation.${name}
            COMMAND fluid_validation_tests --gtest_filter=FluidValidation.${name})
   # A filter that matches no test (a renamed test) must fail, not pass with nothing run.

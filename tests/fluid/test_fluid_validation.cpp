@@ -265,3 +265,68 @@ TEST(FluidValidation, RegularWave) {
   EXPECT_LT(std::abs(far_r), 0.05 * std::abs(far_i)) << "reflection from the far end";
   EXPECT_LT(std::abs(near_r), 0.05 * std::abs(near_i)) << "reflection from the far end";
 }
+
+// A focused group (cases/validation/focused_wave.yaml at D/25, A_f = 0.1 D): the group the
+// piston makes focuses where and when linear theory puts it, about as high. Expected values are
+// the group's own linear sum (FocusedWavePiston::elevation, whose dispersion relation and
+// Biesel ratios are checked against their closed forms in Wavemaker.*), not an SPH run. The
+// linear crest is flat within 2% over 1 D either side of the focus, so the place is told by the
+// phase: at each probe the crest passes when the linear crest passes there, and at the focus it
+// is the linear group's crest, A_f at t_f. Bands: each crest within 12% of the linear one (the
+// regular waves lose 4-7% over one or two wavelengths at this resolution, and a group this
+// steep, k_c A_f = 0.13, gains about k_c A_f / 2 at its crest by second order); each crest's
+// time within a tenth of the central period; the series at the focus within 20% of A_f (rms) of
+// the linear one over two central periods either side. Measured: crests 0.0380-0.0387 m against
+// 0.0395-0.0400 m (2.0-4.6% low), 0.014-0.027 T_c early, rms 7.5% of A_f at the focus.
+TEST(FluidValidation, FocusedGroup) {
+  auto c = load("focused_wave", 0.016, 0.008);
+  const auto& w = c.fluid.wavemaker;
+  const auto maker = make_wavemaker(w, c.fluid.depth, c.fluid.gravity);
+  const auto* group = dynamic_cast<const FocusedWavePiston*>(maker.get());
+  ASSERT_NE(group, nullptr);
+  const std::vector<double>& x = c.fluid.probes;
+  const std::size_t focus = static_cast<std::size_t>(std::find(x.begin(), x.end(), w.x_focus) - x.begin());
+  ASSERT_LT(focus, x.size()) << "a probe at the focus";
+  const double t_c = 2.0 / (w.f_min + w.f_max);  // the central period
+  // The linear crest at each probe: the highest elevation within a central period of t_f.
+  std::vector<double> linear(x.size(), -1.0), t_linear(x.size(), 0.0);
+  for (std::size_t k = 0; k < x.size(); ++k)
+    for (double t = w.t_focus - t_c; t <= w.t_focus + t_c; t += 1e-3)
+      if (const double e = group->elevation(x[k], t); e > linear[k]) {
+        linear[k] = e;
+        t_linear[k] = t;
+      }
+  FluidSolver s(c.fluid);
+  std::vector<double> crest(x.size(), -1.0), t_crest(x.size(), 0.0);
+  double sq = 0.0;
+  std::size_t n_sq = 0;
+  while (s.time() < c.t_end) {
+    s.step(s.dt_bound());
+    const auto eta = s.probe_elevations();
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (eta[k] > crest[k]) {
+        crest[k] = eta[k];
+        t_crest[k] = s.time();
+      }
+    if (std::abs(s.time() - w.t_focus) <= 2.0 * t_c) {
+      const double d = eta[focus] - group->elevation(w.x_focus, s.time());
+      sq += d * d;
+      ++n_sq;
+    }
+  }
+  const double rms = std::sqrt(sq / static_cast<double>(std::max<std::size_t>(n_sq, 1)));
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    std::printf("focused: x = %.3f m: crest %.4f m at t = %.3f s; linear %.4f m at %.3f s (%+.1f%%, %+.3f T_c)\n", x[k],
+                crest[k], t_crest[k], linear[k], t_linear[k], 100 * (crest[k] - linear[k]) / linear[k],
+                (t_crest[k] - t_linear[k]) / t_c);
+    EXPECT_NEAR(crest[k], linear[k], 0.12 * linear[k]) << "the crest at x = " << x[k] << " m";
+    EXPECT_NEAR(t_crest[k], t_linear[k], 0.1 * t_c) << "when the crest passes x = " << x[k] << " m";
+  }
+  std::printf("focused: n = %zu, crest at the focus %.4f m vs A_f %.4f (%+.1f%%) at t = %.3f vs t_f %.3f s; "
+              "rms vs linear %.4f m (%.1f%% of A_f)\n",
+              s.particle_count(), crest[focus], w.amplitude, 100 * (crest[focus] - w.amplitude) / w.amplitude,
+              t_crest[focus], w.t_focus, rms, 100 * rms / w.amplitude);
+  EXPECT_NEAR(linear[focus], w.amplitude, 1e-3 * w.amplitude) << "the linear group focuses at x_f, t_f";
+  EXPECT_NEAR(t_linear[focus], w.t_focus, 2e-3);
+  EXPECT_LT(rms, 0.2 * w.amplitude) << "the series at the focus against the linear group";
+}
