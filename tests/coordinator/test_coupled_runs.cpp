@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -353,6 +354,35 @@ TEST(CoupledRun, PerSubstepForceScheduleIsExactAcrossProcessesAndResume) {
   const auto series = expect_schedule_exact("per_substep_force");
   ASSERT_EQ(series.count("n"), 1u);
   EXPECT_GT(*std::max_element(series.at("n").begin(), series.at("n").end()), 1.0) << "no sub-steps to re-evaluate the force over";
+}
+
+// The concurrent schedule advances both solvers at once from the same state, so the fluid sees
+// the ice at t^k where the serial schedule shows it the ice at t^{k+1}: the same bits across
+// processes, in-process and across a resume, a force on the floe that differs from the serial
+// schedule's from the first step on (it is not the serial scheme under another name), and one
+// that still carries the floe as the serial one does (mean vertical force within 2%).
+TEST(CoupledRun, ConcurrentScheduleIsExactAcrossProcessesAndResume) {
+  const auto concurrent = expect_schedule_exact("concurrent");
+  const fs::path s = scratch("concurrent_vs_serial");
+  ASSERT_EQ(run("run " + kCase + " --out " + s.string() + kSmall + " --stop-after 20 --in-process", s.string() + ".log"), 0)
+      << slurp(s.string() + ".log");
+  auto serial = floe::test::csv_columns(s / "timeseries.csv");
+  fs::remove_all(s);
+  ASSERT_EQ(concurrent.count("force_y_N"), 1u);
+  const auto &fc = concurrent.at("force_y_N"), &fs_ = serial.at("force_y_N");
+  ASSERT_EQ(fc.size(), fs_.size());
+  ASSERT_GT(fc.size(), 2u);
+  std::size_t differ = 0;
+  double mean_c = 0.0, mean_s = 0.0;
+  for (std::size_t k = 1; k < fc.size(); ++k) {
+    differ += fc[k] != fs_[k];
+    mean_c += fc[k];
+    mean_s += fs_[k];
+  }
+  std::printf("concurrent vs serial: %zu of %zu steps with another force, mean force_y %.6g vs %.6g N/m\n", differ,
+              fc.size() - 1, mean_c / static_cast<double>(fc.size() - 1), mean_s / static_cast<double>(fc.size() - 1));
+  EXPECT_EQ(differ, fc.size() - 1) << "rows where the concurrent force equals the serial one";
+  EXPECT_NEAR(mean_c, mean_s, 0.02 * std::abs(mean_s)) << "the mean vertical force on the floe";
 }
 
 // Eqs. 14-15: at every macro step n is the largest integer with n dt_I within the fluid's
