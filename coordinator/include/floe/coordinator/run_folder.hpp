@@ -7,7 +7,7 @@
 
 #include "floe/coordinator/case_file.hpp"
 #include "floe/coordinator/folder_lock.hpp"
-#include "floe/coordinator/run.hpp"
+#include "floe/coordinator/run_options.hpp"
 
 namespace floe::coordinator {
 

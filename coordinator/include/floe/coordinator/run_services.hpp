@@ -13,7 +13,7 @@
 #include "floe/coordinator/case_file.hpp"
 #include "floe/coordinator/launcher.hpp"
 #include "floe/coordinator/peer.hpp"
-#include "floe/coordinator/run.hpp"
+#include "floe/coordinator/run_options.hpp"
 #include "floe/coordinator/schedule.hpp"
 
 namespace zmq {
