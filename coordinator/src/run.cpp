@@ -78,6 +78,8 @@ class Run {
   void write_summary(const std::string& status, const std::string& error);
   void print_end(bool stopped_early) const;
   std::string where() const;
+  // Times within this of each other are one: t_end, the output times, against the sum of steps.
+  double time_tolerance() const { return 1e-12 * case_.run.t_end_s; }
   void note_floe_lattice() const;  // says on stderr when whole particles change the floe's size
 
   const RunOptions& opt_;
@@ -225,7 +227,7 @@ void Run::begin() {
 }
 
 void Run::step_outputs() {
-  const double eps = 1e-12 * case_.run.t_end_s;
+  const double eps = time_tolerance();
   if (peers_.ice) floe_.update(state_.ice, state_.time_s);
   recorder_.record(state_, peers_, floe_);
   if (state_.time_s >= next_output_s_ - eps) {
@@ -286,7 +288,7 @@ int Run::execute() {
     }
     auto schedule = make_schedule(case_.run.schedule, fs::absolute(out_ / "subiteration"));
     const std::uint64_t first_step = state_.macro_step;
-    const double eps = 1e-12 * case_.run.t_end_s;
+    const double eps = time_tolerance();
     const TimeInto loop_time(loop_seconds_);
     fluid_handler_at_loop_ = peers_.fluid ? peers_.fluid->handler_seconds() : 0.0;
     ice_handler_at_loop_ = peers_.ice ? peers_.ice->handler_seconds() : 0.0;
