@@ -10,11 +10,13 @@ add_library(floe_fluid
   src/particles.cpp
   src/probes.cpp
   src/regular_wave.cpp
+  src/relaxation_zone.cpp
   src/setup.cpp
   src/size_estimate.cpp
   src/solitary_wave.cpp
   src/solver.cpp
   src/sponge.cpp
+  src/target_wave.cpp
   src/time_step.cpp
   src/wall_boundary.cpp
   src/wave_theory.cpp

@@ -28,7 +28,9 @@
 #          case_a_no_treatment case_a_surface_strength_no_treatment case_b_no_separation
 #          case_b_surface_strength_beat_phase case_b_surface_strength_second_order solitary_h015
 #          solitary_h0225 solitary_h030 solitary_h030_no_separation focused_a005 focused_a0075
-#          focused_a010.
+#          focused_a010 case_a_short case_b_short.
+#          case_*_short: cases/paper/case_*_short.yaml, the wave from a relaxation zone in a 20 D
+#          tank; the reduced profile leaves its tank as the file has it and sets only when it ends.
 #          Variants combine: case_a_surface_strength_no_treatment is the surface reading without
 #          the frozen-force treatment. A variant can branch from a kept checkpoint of its base run
 #          taken before its physics mattered (docs/case-files.md, keep_checkpoints_every; docs/notes/validation-notebook.md).
@@ -50,7 +52,7 @@ case $profile in paper|reduced) ;; *) echo "run_paper_validation: profile '$prof
 all=(case_a case_b case_b_surface_strength case_a_surface_strength solitary_h015 solitary_h030 solitary_h0225
      case_b_no_separation case_a_no_treatment case_a_surface_strength_no_treatment
      case_b_surface_strength_beat_phase solitary_h030_no_separation focused_a005 focused_a0075 focused_a010
-     case_b_surface_strength_second_order)
+     case_b_surface_strength_second_order case_a_short case_b_short)
 (( $# > 0 )) && all=("$@")
 
 base_case() {  # run name -> its case: case_b_no_separation, case_b_surface_strength_beat_phase -> case_b
@@ -126,6 +128,12 @@ reduced_sets() {  # run name -> the reduced profile's --set arguments
   local common=(--set "fluid.tank.length=21 D" --set "fluid.water.length=21 D"
                 --set "ice.floe.left_edge=8 D" --set "fluid.sponge.length=5 D"
                 --set "run.keep_checkpoints_every=10000")  # branch points, about 3 sqrt(D/g) apart
+  if [[ $base == *_short ]]; then  # a short-tank case file is its own reduced tank: only when it ends
+    common=(--set "run.keep_checkpoints_every=10000")
+    mapfile -t -O "${#common[@]}" common < <(reduced_run_sets "$1")
+    printf '%s\n' "${common[@]}"
+    return 0
+  fi
   case $base in
     case_*) common+=(--set "fluid.wavemaker.ramp_periods=2" --set "fluid.probes=[4 D, 7.5 D]") ;;
     # Nothing comes back from down-wave before a solitary run ends (reduced_run_sets), so the
@@ -171,6 +179,7 @@ floe_moved() {  # run name -> a message when RUNS/NAME, started with the reduced
     return 0
   fi
   edge=$(reduced_sets "$1" | sed -n 's/^ice\.floe\.left_edge=//p' | tail -n 1)
+  [[ -n $edge ]] || return 0  # a short-tank case keeps its own floe
   had=$(sed -n 's/^ *left_edge: *\([^#]*[^# ]\) *\(#.*\)\?$/\1/p' "$out/case.yaml" | head -n 1)
   if [[ $had != "$edge" ]]; then
     echo "$out has its floe at ${had:-?}; the reduced profile puts it at $edge now: delete the folder to run it again (its digest stays in docs/validation-runs)"

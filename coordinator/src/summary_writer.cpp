@@ -31,9 +31,11 @@ HeaveWindow heave_window(const Case& c) {
   const fluid::FluidConfig fc = fluid_service::config_from_case(root);
   if (fc.wavemaker.type != fluid::WavemakerType::regular) return {};
   const ice::IceConfig ic = ice_service::config_from_case(root);
-  // The full-height wave leaves the paddle (at x = 0) at the ramp's end and reaches the floe's
-  // middle at the linear group velocity; the periods before are still water or the ramp there.
-  const double x_mid = ic.floe.left_edge + 0.5 * ic.floe.built_length(ic.dx);
+  // The full-height wave leaves the paddle (at x = 0), or the end of a relaxation zone, at the
+  // ramp's end and reaches the floe's middle at the linear group velocity; the periods before
+  // are still water or the ramp there.
+  const double source = fc.wavemaker.generation == fluid::WaveGeneration::relaxation_zone ? fc.wavemaker.zone_length : 0.0;
+  const double x_mid = ic.floe.left_edge + 0.5 * ic.floe.built_length(ic.dx) - source;
   const double omega = 2.0 * std::numbers::pi / fc.wavemaker.period;
   return {fc.wavemaker.start_time + fc.wavemaker.ramp_periods * fc.wavemaker.period +
               x_mid / fluid::group_velocity(omega, fc.depth, fc.gravity),

@@ -127,6 +127,19 @@ void validate(const FluidConfig& c, const std::string& file) {
   const auto& w = c.wavemaker;
   const double d = c.depth, g = c.gravity;
   if (w.start_time < 0.0) fail(file, "wavemaker.start_time", "must be >= 0");
+  if (w.generation == WaveGeneration::relaxation_zone) {
+    positive(w.zone_length, "wavemaker.zone_length");
+    if (w.zone_rate < 0.0) fail(file, "wavemaker.zone_rate", "must be >= 0");
+    const double end = c.tank_length - c.sponge.length;
+    if (w.zone_length >= end)
+      fail(file, "wavemaker.zone_length", num(w.zone_length) + " m reaches the sponge (from x = " + num(end) +
+                                              " m); expected a zone shorter than that");
+    for (std::size_t i = 0; i < c.solid_regions.size(); ++i)
+      if (c.solid_regions[i].x0 < w.zone_length + 2.0 * c.h())
+        fail(file, "wavemaker.zone_length", num(w.zone_length) + " m reaches within 2h of the floe (left edge " +
+                                                num(c.solid_regions[i].x0) + " m); expected the zone to end at least " +
+                                                num(2.0 * c.h()) + " m before it");
+  }
   if (w.type != WavemakerType::none && c.water_x0 != 0.0)
     fail(file, "water.x0", "must be 0 with a wavemaker (water touches the paddle)");
   if (w.type == WavemakerType::regular) {
@@ -152,6 +165,9 @@ void validate(const FluidConfig& c, const std::string& file) {
       fail(file, "wavemaker.height", "H/D = " + num(w.height / d) + " exceeds the breaking limit 0.78");
     positive(w.tanh_start, "wavemaker.tanh_start");
   } else if (w.type == WavemakerType::focused) {
+    if (w.generation == WaveGeneration::relaxation_zone && !(w.x_focus > w.zone_length))
+      fail(file, "wavemaker.x_focus", "x = " + num(w.x_focus) + " m lies in the relaxation zone [0, " +
+                                          num(w.zone_length) + "] m; expected the focus beyond it");
     positive(w.amplitude, "wavemaker.amplitude");
     positive(w.f_min, "wavemaker.f_min");
     positive(w.f_max, "wavemaker.f_max");
@@ -218,6 +234,15 @@ FluidConfig parse_fluid_section(const config::Section& f, const config::Section&
              : type == "focused"  ? WavemakerType::focused
                                   : WavemakerType::none;
     m.start_time = w->non_negative("start_time", 0.0, Q::time);
+    if (m.type != WavemakerType::none &&
+        w->choice("generation", {"piston", "relaxation_zone"}, "piston") == "relaxation_zone") {
+      m.generation = WaveGeneration::relaxation_zone;
+      m.zone_length = w->positive("zone_length", Q::length);
+      m.zone_rate = w->non_negative("zone_rate", 0.0, Q::frequency);
+    } else if (w->has("zone_length") || w->has("zone_rate")) {
+      w->fail(w->has("zone_length") ? "zone_length" : "zone_rate",
+              "belongs to generation: relaxation_zone (this wavemaker is a piston)");
+    }
     if (m.type == WavemakerType::regular) {
       m.height = w->positive("height", Q::length);
       m.period = w->positive("period", Q::time);

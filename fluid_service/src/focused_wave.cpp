@@ -1,7 +1,8 @@
 // Focused wave group (docs/physics.md, "Waves"): N equal-amplitude linear components, frequencies
 // evenly spaced over [f_min, f_max], a_n = A_f / N, phased to focus at (x_f, t_f):
 //   eta(x, t) = sum_n a_n cos(k_n (x - x_f) - omega_n (t - t_f)),
-//   X(t) = r(t) sum_n (a_n / F_n) sin(omega_n (t - t_f) + k_n x_f), F_n Biesel's H/S at k_n d.
+//   X(t) = r(t) sum_n (a_n / F_n) sin(omega_n (t - t_f) + k_n x_f), F_n Biesel's H/S at k_n d
+//   (or k_n d, the flux of the component, for the wall behind a relaxation zone).
 // r(t) is a cosine ramp over ramp_time, so the paddle starts from rest.
 #include <cmath>
 #include <numbers>
@@ -13,7 +14,7 @@ namespace floe::fluid {
 
 FocusedWavePiston::FocusedWavePiston(double amplitude, double x_focus, double t_focus,
                                      double f_min, double f_max, int components, double depth,
-                                     double g, double ramp_time)
+                                     double g, double ramp_time, PistonTransfer transfer)
     : xf_(x_focus), tf_(t_focus), ramp_(ramp_time) {
   if (components < 1) throw std::invalid_argument("FocusedWavePiston: components >= 1");
   const auto n = static_cast<std::size_t>(components);
@@ -27,7 +28,7 @@ FocusedWavePiston::FocusedWavePiston(double amplitude, double x_focus, double t_
                                                    static_cast<double>(n - 1);
     omega_[i] = 2.0 * std::numbers::pi * f;
     k_[i] = wavenumber(omega_[i], depth, g);
-    f_[i] = biesel_ratio(k_[i] * depth);
+    f_[i] = transfer == PistonTransfer::biesel ? biesel_ratio(k_[i] * depth) : k_[i] * depth;
   }
 }
 
@@ -55,17 +56,13 @@ PistonState FocusedWavePiston::at(double t) const {
     ds += amp * omega_[i] * cs;
     dds -= amp * omega_[i] * omega_[i] * sn;
   }
-  double r = 1.0, dr = 0.0, ddr = 0.0;
-  if (t < ramp_) {
-    const double w = std::numbers::pi / ramp_;
-    r = 0.5 * (1.0 - std::cos(w * t));
-    dr = 0.5 * w * std::sin(w * t);
-    ddr = 0.5 * w * w * std::cos(w * t);
-  }
+  const auto [r, dr, ddr] = cosine_ramp(t, ramp_);
   return {r * s, dr * s + r * ds, ddr * s + 2.0 * dr * ds + r * dds};
 }
 
 std::unique_ptr<Wavemaker> make_wavemaker(const WavemakerConfig& c, double depth, double g) {
+  const PistonTransfer transfer =
+      c.generation == WaveGeneration::piston ? PistonTransfer::biesel : PistonTransfer::flux;
   switch (c.type) {
     case WavemakerType::none:
       return nullptr;
@@ -73,15 +70,14 @@ std::unique_ptr<Wavemaker> make_wavemaker(const WavemakerConfig& c, double depth
       return std::make_unique<RegularWavePiston>(
           c.height, c.period, depth, g, c.ramp_periods,
           SecondOrderStroke{c.second_order, c.second_order_stroke,
-                            c.second_order_phase_deg * std::numbers::pi / 180.0});
-    case WavemakerType::solitary:
+                            c.second_order_phase_deg * std::numbers::pi / 180.0},
+          transfer);
+    case WavemakerType::solitary:  // Goring's paddle moves with the wave's depth-mean velocity
       return std::make_unique<SolitaryWavePiston>(c.height, depth, g, c.tanh_start);
-    case WavemakerType::focused: {
-      const double tp = 2.0 / (c.f_min + c.f_max);  // central period
+    case WavemakerType::focused:
       return std::make_unique<FocusedWavePiston>(c.amplitude, c.x_focus, c.t_focus, c.f_min,
                                                  c.f_max, c.components, depth, g,
-                                                 c.ramp_periods * tp);
-    }
+                                                 c.ramp_periods * c.central_period(), transfer);
   }
   return nullptr;
 }

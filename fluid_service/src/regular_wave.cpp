@@ -1,5 +1,5 @@
 // Regular-wave piston: X(t) = r(t) (S/2) sin(omega t) + r(t)^2 X_2 sin(2 omega t + phi),
-// S = H / F(kd) (Biesel), X_2 Madsen's (1971) second-order stroke, a measured one or 0, with a cosine ramp
+// S = H / F(kd) (Biesel) or H / kd (the flux of the wave, behind a relaxation zone), X_2 Madsen's (1971) second-order stroke, a measured one or 0, with a cosine ramp
 // r(t) = (1 - cos(pi t / T_r)) / 2 over T_r = ramp_periods * T.
 #include <cmath>
 #include <numbers>
@@ -18,27 +18,29 @@ double madsen_second_order_stroke(double height, double kd, double depth) {
          (3.0 * std::cosh(kd) / (s * s * s) - 2.0 / biesel_ratio(kd));
 }
 
+// The 2-omega volume flux of the Stokes bound harmonic through a section, (3/16) H^2 omega
+// cosh kd / sinh^3 kd, carried by a piston over the depth: X_2 = (3 H^2 / 32 d) cosh kd / sinh^3 kd.
+double flux_second_order_stroke(double height, double kd, double depth) {
+  const double s = std::sinh(kd);
+  return 3.0 * height * height / (32.0 * depth) * std::cosh(kd) / (s * s * s);
+}
+
 RegularWavePiston::RegularWavePiston(double height, double period, double depth, double g,
-                                     double ramp_periods, SecondOrderStroke second_order)
+                                     double ramp_periods, SecondOrderStroke second_order,
+                                     PistonTransfer transfer)
     : omega_(2.0 * std::numbers::pi / period),
       k_(fluid::wavenumber(omega_, depth, g)),
-      stroke_(height / biesel_ratio(k_ * depth)),
+      stroke_(height / (transfer == PistonTransfer::biesel ? biesel_ratio(k_ * depth) : k_ * depth)),
       ramp_(ramp_periods * period),
-      x2_(!second_order.on                  ? 0.0
-          : std::isnan(second_order.stroke) ? madsen_second_order_stroke(height, k_ * depth, depth)
-                                            : second_order.stroke),
+      x2_(!second_order.on ? 0.0
+          : !std::isnan(second_order.stroke) ? second_order.stroke
+          : transfer == PistonTransfer::biesel ? madsen_second_order_stroke(height, k_ * depth, depth)
+                                               : flux_second_order_stroke(height, k_ * depth, depth)),
       phase2_(second_order.on ? second_order.phase : 0.0) {}
 
 PistonState RegularWavePiston::at(double t) const {
   if (t <= 0.0) return {};
-  const double pi = std::numbers::pi;
-  double r = 1.0, dr = 0.0, ddr = 0.0;
-  if (t < ramp_) {
-    const double w = pi / ramp_;
-    r = 0.5 * (1.0 - std::cos(w * t));
-    dr = 0.5 * w * std::sin(w * t);
-    ddr = 0.5 * w * w * std::cos(w * t);
-  }
+  const auto [r, dr, ddr] = cosine_ramp(t, ramp_);
   const double a = 0.5 * stroke_;
   const double s = a * std::sin(omega_ * t);
   const double ds = a * omega_ * std::cos(omega_ * t);

@@ -30,6 +30,8 @@ FluidSolver::FluidSolver(FluidConfig config)
       wall_grid_(kernel_.support()) {
   validate(cfg_);
   wavemaker_ = make_wavemaker(cfg_.wavemaker, cfg_.depth, cfg_.gravity);
+  if (cfg_.wavemaker.generation == WaveGeneration::relaxation_zone)
+    target_ = make_target_wave(cfg_.wavemaker, cfg_.depth, cfg_.gravity);
   build_particles();
   initial_count_ = fp_.size();
   set_piston(0.0);
@@ -100,7 +102,7 @@ void FluidSolver::step(double dt) {
   if (bad) handle_bad_particles();
   evaluate(dt);
   const double t2 = now();
-  // Second kick with a^{n+1}; optional settling damping and sponge.
+  // Second kick with a^{n+1}; optional settling damping, relaxation zone and sponge.
   const double settle = cfg_.settle_time;
   double damp = 0.0;
   if (time_ < settle) {
@@ -121,6 +123,7 @@ void FluidSolver::step(double dt) {
     }
     bad = bad || particle_bad(i);
   }
+  if (target_) apply_relaxation_zone(dt);
   if (sponge) {
     apply_sponge(dt);
     check_state();

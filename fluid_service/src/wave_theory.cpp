@@ -33,6 +33,12 @@ double biesel_ratio(double kd) {
   return 2.0 * (std::cosh(2.0 * kd) - 1.0) / (std::sinh(2.0 * kd) + 2.0 * kd);
 }
 
+Ramp cosine_ramp(double t, double ramp_time) {
+  if (!(t < ramp_time)) return {};
+  const double w = std::numbers::pi / ramp_time;
+  return {0.5 * (1.0 - std::cos(w * t)), 0.5 * w * std::sin(w * t), 0.5 * w * w * std::cos(w * t)};
+}
+
 bool steeper_than_breaking(double height, double k, double depth) {
   const double length = 2.0 * std::numbers::pi / k;
   return height / length > 0.142 * std::tanh(k * depth) || height / depth > 0.78;

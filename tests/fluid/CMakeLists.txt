@@ -5,6 +5,11 @@ target_link_libraries(fluid_unit_tests PRIVATE floe_fluid GTest::gtest_main)
 floe_target_defaults(fluid_unit_tests)
 gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS unit)
 
+add_executable(fluid_target_wave_tests test_target_wave.cpp)
+target_link_libraries(fluid_target_wave_tests PRIVATE floe_fluid GTest::gtest_main)
+floe_target_defaults(fluid_target_wave_tests)
+gtest_discover_tests(fluid_target_wave_tests PROPERTIES LABELS unit)
+
 add_executable(fluid_probe_and_tank_tests test_fluid_probes_and_tank.cpp)
 target_link_libraries(fluid_probe_and_tank_tests PRIVATE floe_fluid GTest::gtest_main)
 floe_target_defaults(fluid_probe_and_tank_tests)
@@ -26,6 +31,16 @@ foreach(name StillTank StillTankSmallKernel StillTankHexagonal DamBreak Solitary
   set_tests_properties(fluid_long.${name} PROPERTIES LABELS long TIMEOUT 7200
                        ENVIRONMENT FLOE_FLUID_FINE=1 FAIL_REGULAR_EXPRESSION "Running 0 tests")
 endforeach()
+add_executable(fluid_relaxation_zone_tests test_relaxation_zone.cpp)
+target_link_libraries(fluid_relaxation_zone_tests PRIVATE floe_fluid GTest::gtest_main)
+target_compile_definitions(fluid_relaxation_zone_tests PRIVATE FLOE_SOURCE_DIR="${FLOE_SOURCE_DIR}")
+floe_target_defaults(fluid_relaxation_zone_tests)
+add_test(NAME fluid_validation.RelaxationZone COMMAND fluid_relaxation_zone_tests)
+set_tests_properties(fluid_validation.RelaxationZone PROPERTIES LABELS validation TIMEOUT 600
+                     FAIL_REGULAR_EXPRESSION "Running 0 tests")
+add_test(NAME fluid_long.RelaxationZone COMMAND fluid_relaxation_zone_tests)
+set_tests_properties(fluid_long.RelaxationZone PROPERTIES LABELS long TIMEOUT 7200
+                     ENVIRONMENT FLOE_FLUID_FINE=1 FAIL_REGULAR_EXPRESSION "Running 0 tests")
 add_executable(fluid_dam_break_pressure_tests test_dam_break_pressure.cpp)
 target_link_libraries(fluid_dam_break_pressure_tests PRIVATE floe_fluid GTest::gtest_main)
 target_compile_definitions(fluid_dam_break_pressure_tests PRIVATE

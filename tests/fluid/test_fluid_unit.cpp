@@ -236,6 +236,17 @@ TEST(FluidConfig, RejectsBadInput) {
   expect_case_error("fluid:\n  dx: 0.02\n  tank: {length: 4, height: 1}\n  water: {depth: 0.4}\n"
                     "  wavemaker: {type: flap}\n",
                     "fluid.wavemaker.type");
+  // A relaxation zone: its length is needed, belongs to it only, and must end before the sponge.
+  expect_case_error("fluid:\n  dx: 0.02\n  tank: {length: 4, height: 1}\n  water: {depth: 0.4}\n"
+                    "  wavemaker: {type: regular, height: 0.04, period: 1.2, generation: relaxation_zone}\n",
+                    "fluid.wavemaker.zone_length");
+  expect_case_error("fluid:\n  dx: 0.02\n  tank: {length: 4, height: 1}\n  water: {depth: 0.4}\n"
+                    "  wavemaker: {type: regular, height: 0.04, period: 1.2, zone_length: 2}\n",
+                    "fluid.wavemaker.zone_length: belongs to generation: relaxation_zone");
+  expect_case_error("fluid:\n  dx: 0.02\n  tank: {length: 4, height: 1}\n  water: {depth: 0.4}\n"
+                    "  wavemaker: {type: regular, height: 0.04, period: 1.2, generation: relaxation_zone, zone_length: 2.5}\n"
+                    "  sponge: {length: 2}\n",
+                    "fluid.wavemaker.zone_length: 2.5 m reaches the sponge (from x = 2 m)");
   // Madsen's second order beyond its Ursell number (T = 5 s: L ~ 9.8 m, H L^2 / D^3 ~ 150).
   expect_case_error("fluid:\n  dx: 0.02\n  tank: {length: 4, height: 1}\n  water: {depth: 0.4}\n"
                     "  wavemaker: {type: regular, height: 0.1, period: 5, second_order: true}\n",

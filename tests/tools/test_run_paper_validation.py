@@ -76,6 +76,21 @@ class RunPaperValidation(unittest.TestCase):
         with open(os.path.join(self.runs, "focused_a010.started")) as f:  # for the report: which run is newer
             self.assertRegex(f.read(), r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ\n$")
 
+    def test_a_short_tank_case_keeps_its_own_tank(self):
+        r = self.run_runner("case_b_short")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        (call,) = self.calls()
+        self.assertEqual(os.path.realpath(call[1]),
+                         os.path.realpath(os.path.join(HERE, "..", "..", "cases", "paper", "case_b_short.yaml")))
+        sets = self.sets(call)
+        # The reduced profile's tank, floe, probes and ramp would undo the file's relaxation-zone
+        # tank; only when the run ends is set.
+        for key in ("fluid.tank.length=", "fluid.water.length=", "ice.floe.left_edge=", "fluid.probes=",
+                    "fluid.sponge.length=", "fluid.wavemaker.ramp_periods="):
+            self.assertEqual([v for v in sets if v.startswith(key)], [], key)
+        for s in ("run.t_end=60 sqrt(D/g)", "run.stop_after_fracture=3 sqrt(D/g)", "run.stop_after_crack=6 sqrt(D/g)"):
+            self.assertIn(s, sets)
+
     def test_regular_and_solitary_waves_stop_after_their_fracture_and_crack(self):
         r = self.run_runner("solitary_h015", "case_b_surface_strength_beat_phase")
         self.assertEqual(r.returncode, 0, r.stderr)

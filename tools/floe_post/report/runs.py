@@ -10,11 +10,11 @@ PAPER = {"case_a": 1.5675, "case_b": 0.9125, "case_a_no_treatment": 1.462}  # Ta
 # Variants of how this code models the paper's run (the strength's reading, the floe's place in a
 # shorter tank, the piston's 2-omega stroke) compare with the paper's value for that run; the
 # paper gives none for its run without separation.
-MODELLING_VARIANTS = ("_surface_strength", "_beat_phase", "_second_order")
+MODELLING_VARIANTS = ("_surface_strength", "_beat_phase", "_second_order", "_short")
 ABLATIONS = ("_no_treatment", "_no_separation")
 REGULAR = ("case_a", "case_b", "case_a_surface_strength", "case_b_surface_strength", "case_a_no_treatment",
            "case_a_surface_strength_no_treatment", "case_b_no_separation", "case_b_surface_strength_beat_phase",
-           "case_b_surface_strength_second_order")
+           "case_b_surface_strength_second_order", "case_a_short", "case_b_short")
 VARIANTS = ("_no_treatment: run.schedule=per_substep_force (Section 5.1.5); _no_separation: ice.separation=false "
             "(Section 5.1.6); _surface_strength: ice.material.flexural_strength_at=surface with the outer "
             "Drucker-Prager cone, the particles' strengths scaled by 1 - dx/th so that the floe fails when its "
@@ -24,7 +24,9 @@ VARIANTS = ("_no_treatment: run.schedule=per_substep_force (Section 5.1.5); _no_
             "sqrt(g D)) is fully there when this floe breaks and never reaches the paper's floe before its t_end, "
             "so the run measures how far the free harmonic moves the break; _second_order (case B): the same tank "
             "and floe, the piston with the 2-omega stroke that cancels the free harmonic (calibrated in "
-            "cases/validation/second_order_wave.yaml), so that the floe sees the paper's Stokes wave.")
+            "cases/validation/second_order_wave.yaml), so that the floe sees the paper's Stokes wave; _short: "
+            "cases/paper/case_*_short.yaml, the wave driven over a relaxation zone one wavelength long, the "
+            "floe 2 D beyond it in a 20 D tank (docs/fluid-model.md, Relaxation zone).")
 
 SOLITARY = (("solitary_h015", 0.15), ("solitary_h0225", 0.225), ("solitary_h030", 0.3))
 MIN_HEIGHT_CASES = ("case_c", "case_d", "case_e", "case_f", "case_g", "case_h", "case_i")

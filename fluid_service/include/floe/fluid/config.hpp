@@ -11,6 +11,10 @@
 namespace floe::fluid {
 
 enum class WavemakerType { none, regular, solitary, focused };
+// How the wave enters the tank: a piston at x = 0 (Biesel's transfer), or a relaxation zone
+// [0, zone_length] whose particles are relaxed towards the target wave's velocity, in front of
+// a wall that moves with the target's flux (docs/fluid-model.md, "Relaxation zone").
+enum class WaveGeneration { piston, relaxation_zone };
 enum class WallSlip { free_slip, no_slip };
 // Initial arrangement of the water particles (docs/fluid-model.md, lattice stability).
 enum class Lattice { square, hexagonal };
@@ -35,6 +39,11 @@ struct WavemakerConfig {
   int components = 29;
   // solitary
   double tanh_start = 3.8;    // K lambda / d: initial offset of the Goring trajectory
+  // relaxation zone
+  WaveGeneration generation = WaveGeneration::piston;
+  double zone_length = 0.0;   // m, from the wall at x = 0
+  double zone_rate = 0.0;     // 1/s, relaxation rate at the wall; 0: 20 sqrt(g / D)
+  double central_period() const { return 2.0 / (f_min + f_max); }  // focused group, s
 };
 
 struct SpongeConfig {

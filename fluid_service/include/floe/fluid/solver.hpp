@@ -25,6 +25,7 @@
 #include "floe/fluid/config.hpp"
 #include "floe/fluid/eos.hpp"
 #include "floe/fluid/particles.hpp"
+#include "floe/fluid/target_wave.hpp"
 #include "floe/fluid/wavemaker.hpp"
 #include "floe/sph/cell_grid.hpp"
 #include "floe/sph/kernel.hpp"
@@ -152,6 +153,8 @@ class FluidSolver {
   // rho += dt * rate and the pressure from the EOS (Eq. 3), for every fluid particle.
   void advance_density(const std::vector<double>& rate, double dt);
   void apply_sponge(double dt);
+  void apply_relaxation_zone(double dt);
+  double relaxation_rate() const;  // 1/s, at the wall
   void check_state() const;
   // After the drift: fails on a non-finite particle; one that left the tank is removed and
   // counted (escaped_particles: remove) or fails the run (stop, or past the limit).
@@ -163,6 +166,7 @@ class FluidSolver {
   TaitEos eos_;
   sph::WendlandC2 kernel_;
   std::unique_ptr<Wavemaker> wavemaker_;
+  std::unique_ptr<TargetWave> target_;  // generation: relaxation_zone
   FluidParticles fp_;
   WallParticles wp_;
   sph::CellGrid fluid_grid_, wall_grid_;

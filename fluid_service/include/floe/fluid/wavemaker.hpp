@@ -25,6 +25,12 @@ double biesel_ratio(double kd);
 // Breaking limit of a regular wave: H/L <= 0.142 tanh(kd) and H/d <= 0.78.
 bool steeper_than_breaking(double height, double k, double depth);
 
+// What a piston's stroke is matched to: Biesel's transfer function H / S = F(kd) (a wave of
+// height H far from the paddle), or the volume flux of the progressive wave, S = H / (kd) (the
+// wall behind a relaxation zone: it supplies the flux the zone's target wave carries and no
+// more, so the zone's water level follows the target; docs/fluid-model.md, "Relaxation zone").
+enum class PistonTransfer { biesel, flux };
+
 class Wavemaker {
  public:
   virtual ~Wavemaker() = default;
@@ -37,6 +43,8 @@ class Wavemaker {
 // X_2 sin(2 omega t) that makes the paddle's 2-omega volume flux the Stokes bound harmonic's, so
 // that no free second harmonic leaves the paddle. Valid for H L^2 / d^3 < 8 pi^2 / 3.
 double madsen_second_order_stroke(double height, double kd, double depth);
+// The 2-omega stroke that carries the Stokes bound harmonic's flux, for PistonTransfer::flux.
+double flux_second_order_stroke(double height, double kd, double depth);
 // Madsen's validity bound on the Ursell number H L^2 / d^3.
 inline constexpr double kMadsenUrsellLimit = 8.0 * std::numbers::pi * std::numbers::pi / 3.0;
 
@@ -51,8 +59,11 @@ struct SecondOrderStroke {
 
 class RegularWavePiston final : public Wavemaker {
  public:
+  // second_order with a NaN stroke: Madsen's X_2 (biesel), or the 2-omega flux of the Stokes
+  // bound harmonic, (3 H^2 / 32 d) cosh kd / sinh^3 kd (flux).
   RegularWavePiston(double height, double period, double depth, double g, double ramp_periods,
-                    SecondOrderStroke second_order = {});
+                    SecondOrderStroke second_order = {},
+                    PistonTransfer transfer = PistonTransfer::biesel);
   PistonState at(double t) const override;
   double max_excursion() const override { return 0.5 * stroke_ + std::abs(x2_); }
   double stroke() const { return stroke_; }
@@ -85,11 +96,13 @@ class SolitaryWavePiston final : public Wavemaker {
 class FocusedWavePiston final : public Wavemaker {
  public:
   FocusedWavePiston(double amplitude, double x_focus, double t_focus, double f_min, double f_max,
-                    int components, double depth, double g, double ramp_time);
+                    int components, double depth, double g, double ramp_time,
+                    PistonTransfer transfer = PistonTransfer::biesel);
   PistonState at(double t) const override;
   double max_excursion() const override;
   // Linear elevation of the group at (x, t) without the ramp.
   double elevation(double x, double t) const;
+  const std::vector<double>& amplitudes() const { return a_; }
   const std::vector<double>& omegas() const { return omega_; }
   const std::vector<double>& wavenumbers() const { return k_; }
 
@@ -98,7 +111,15 @@ class FocusedWavePiston final : public Wavemaker {
   std::vector<double> a_, omega_, k_, f_;  // f_: Biesel ratio per component
 };
 
-// Builds the configured wavemaker (nullptr for none).
+// Cosine ramp r(t) = (1 - cos(pi t / T_r)) / 2 over [0, T_r], 1 after, and its first two
+// derivatives: the wavemakers' and the relaxation zone's smooth start.
+struct Ramp {
+  double r = 1.0, dr = 0.0, ddr = 0.0;
+};
+Ramp cosine_ramp(double t, double ramp_time);
+
+// Builds the configured wavemaker (nullptr for none): the piston (generation: piston) or the
+// wall behind a relaxation zone (generation: relaxation_zone, PistonTransfer::flux).
 std::unique_ptr<Wavemaker> make_wavemaker(const WavemakerConfig& c, double depth, double g);
 
 }  // namespace floe::fluid
