@@ -146,6 +146,7 @@ fluid::FluidConfig config_from_case(const config::Section& root) {
     const ice::IceConfig ice = ice_service::config_from_case(root);
     cfg.solid_regions.push_back({ice.floe.left_edge, ice.floe.bottom, ice.floe.left_edge + ice.floe.built_length(ice.dx),
                                  ice.floe.bottom + ice.floe.built_thickness(ice.dx)});
+    fluid::validate(cfg, root.file());  // what depends on the floe (a relaxation zone's end)
   }
   return cfg;
 }
