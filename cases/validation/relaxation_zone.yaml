@@ -1,7 +1,7 @@
 # Regular waves from a relaxation zone in a short tank (docs/fluid-model.md, "Relaxation zone"):
 # the wave of cases/validation/regular_wave.yaml (D = 0.4 m, T = 1.2 s, H = 0.04 m, L = 1.99 m)
 # driven over the first wavelength, probes 0.25 and 0.5 L beyond it, a sponge over the last 1.5 L.
-# FluidValidation.RelaxationZone compares it with the same wave from a piston in a 7 L tank.
+# FluidValidation.RelaxationZone compares it with the same wave from a piston in a 5 L tank.
 run:
   t_end: 9.0
   output_interval: 0.5

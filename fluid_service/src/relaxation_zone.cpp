@@ -19,8 +19,7 @@ double FluidSolver::relaxation_rate() const {
   return w.zone_rate > 0.0 ? w.zone_rate : 20.0 * std::sqrt(cfg_.gravity / cfg_.depth);
 }
 
-void FluidSolver::apply_relaxation_zone(double dt) {
-  if (!target_) return;
+void FluidSolver::apply_relaxation_zone(double dt) {  // with a target_ (step() asks)
   const double zone = cfg_.wavemaker.zone_length, d = cfg_.depth;
   const double t = time_ - cfg_.wavemaker.start_time;
   const double rate = relaxation_rate(), current = target_->return_current(t);

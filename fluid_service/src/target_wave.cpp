@@ -26,7 +26,6 @@ class RegularTarget final : public TargetWave {
         omega_(2.0 * std::numbers::pi / c.period),
         k_(wavenumber(omega_, depth, g)),
         ramp_(c.ramp_periods * c.period),
-        depth_(depth),
         stokes_(c.second_order) {
     const double kd = k_ * depth, s = std::sinh(kd);
     sinh_kd_ = s;
@@ -58,7 +57,7 @@ class RegularTarget final : public TargetWave {
   }
 
  private:
-  double a_, omega_, k_, ramp_, depth_;
+  double a_, omega_, k_, ramp_;
   bool stokes_;
   double sinh_kd_ = 0.0, eta2_ = 0.0, u2_ = 0.0, drift_ = 0.0;
 };

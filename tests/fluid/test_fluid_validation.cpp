@@ -14,8 +14,8 @@
 #include <sstream>
 
 #include "fine_resolution.hpp"
-#include "wave_split.hpp"
 #include "floe/fluid/solver.hpp"
+#include "wave_split.hpp"
 
 using namespace floe;
 using namespace floe::fluid;
@@ -229,18 +229,7 @@ TEST(FluidValidation, RegularWave) {
   const double k = wavenumber(omega, c.fluid.depth, c.fluid.gravity), length = 2.0 * std::numbers::pi / k;
   c.fluid.probes = {length, 1.25 * length, 2.0 * length, 2.25 * length};
   FluidSolver s(c.fluid);
-  const double t_measure = c.t_end - 3.0 * period;  // the last three periods
-  std::vector<std::complex<double>> z(c.fluid.probes.size());  // first Fourier coefficient at omega
-  double t_prev = t_measure;
-  while (s.time() < c.t_end) {
-    s.step(s.dt_bound());
-    if (s.time() < t_measure) continue;
-    const double t = std::min(s.time(), c.t_end);
-    const std::complex<double> weight = std::polar(1.0, omega * t) * (2.0 * (t - t_prev) / (3.0 * period));
-    const auto eta = s.probe_elevations();
-    for (std::size_t p = 0; p < z.size(); ++p) z[p] += eta[p] * weight;
-    t_prev = t;
-  }
+  const auto z = first_harmonic_over_last_three_periods(s, omega, period, c.t_end);
   const auto& x = c.fluid.probes;
   const auto [near_i, near_r] = split_incident_reflected(z[0], z[1], x[0], x[1], k);
   const auto [far_i, far_r] = split_incident_reflected(z[2], z[3], x[2], x[3], k);

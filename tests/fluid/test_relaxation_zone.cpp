@@ -1,5 +1,5 @@
 // The relaxation zone against the piston (cases/validation/relaxation_zone.yaml): the regular
-// wave a 1 L zone makes in a 3.5 L tank and the wave a Biesel piston makes in a 7 L tank,
+// wave a 1 L zone makes in a 3.5 L tank and the wave a Biesel piston makes in a 5 L tank,
 // separated into incident and reflected waves by the same pair of probes (Goda & Suzuki) over
 // the same three periods.
 #include <gtest/gtest.h>
@@ -27,18 +27,7 @@ Incident measure(const FluidConfig& cfg, double t_end) {
   const double period = cfg.wavemaker.period, omega = 2.0 * std::numbers::pi / period;
   const double k = wavenumber(omega, cfg.depth, cfg.gravity);
   FluidSolver s(cfg);
-  const double t_measure = t_end - 3.0 * period;
-  std::complex<double> z[2];
-  double t_prev = t_measure;
-  while (s.time() < t_end) {
-    s.step(s.dt_bound());
-    if (s.time() < t_measure) continue;
-    const double t = std::min(s.time(), t_end);
-    const std::complex<double> weight = std::polar(1.0, omega * t) * (2.0 * (t - t_prev) / (3.0 * period));
-    const auto eta = s.probe_elevations();
-    for (int p = 0; p < 2; ++p) z[p] += eta[p] * weight;
-    t_prev = t;
-  }
+  const auto z = first_harmonic_over_last_three_periods(s, omega, period, t_end);
   const auto [i, r] = split_incident_reflected(z[0], z[1], cfg.probes[0], cfg.probes[1], k);
   std::printf("  n = %zu particles, tank %.2f m: incident height %.4f m, phase %+.4f rad, reflection %.3f\n",
               s.particle_count(), cfg.tank_length, 2.0 * std::abs(i), std::arg(i), std::abs(r) / std::abs(i));
@@ -63,7 +52,7 @@ TEST(FluidValidation, RelaxationZone) {
   const Incident z = measure(zone, t_end);
   std::printf("piston:\n");
   const Incident p = measure(piston, t_end);
-  const double h = zone.wavemaker.height, period = zone.wavemaker.period;
+  const double h = zone.wavemaker.height;
   const double dphase = std::arg(z.incident / p.incident);  // rad, zone minus piston
   std::printf("relaxation zone against piston: height %+.2f%%, phase %+.4f T; against H: %+.2f%% and %+.2f%%\n",
               100 * (std::abs(z.incident) / std::abs(p.incident) - 1), dphase / (2 * std::numbers::pi),
@@ -71,5 +60,4 @@ TEST(FluidValidation, RelaxationZone) {
   EXPECT_NEAR(std::abs(z.incident), std::abs(p.incident), 0.03 * std::abs(p.incident));
   EXPECT_LT(std::abs(dphase), 0.02 * 2 * std::numbers::pi) << "phase against the piston's, within 2% of a period";
   EXPECT_LT(std::abs(z.reflected), 0.05 * std::abs(z.incident)) << "reflection from the far end";
-  (void)period;
 }

@@ -23,7 +23,7 @@ class TargetWave {
   // The uniform current that carries back the wave's mean mass flux (its Stokes drift), so
   // that the zone's water stays in a closed tank: -sum g a^2 / (2 c D), ramped (Altomare et
   // al. 2017's drift correction). 0 for a solitary wave, whose volume the wall supplies.
-  virtual double return_current(double t) const { return 0.0 * t; }
+  virtual double return_current(double /*t*/) const { return 0.0; }
 };
 
 // Regular: linear, or second-order Stokes when wavemaker.second_order is set; solitary: first
